@@ -6,8 +6,9 @@
 //! transient rather than a crane at rest.
 //!
 //! Run with `cargo bench --bench crane_step` after `scripts/build-fmus`. Besides
-//! criterion's report it prints both figures measured side by side with their ratio, and
-//! then a work-precision table of both solvers on the Rust crane model.
+//! criterion's report it prints both figures measured side by side with their ratio, what
+//! the platform-independent `sin_cos` of src/math.rs (libm) costs against the platform's
+//! (glibc's here), and then a work-precision table of both solvers on the Rust crane model.
 
 use antisway::crane::{Crane, CraneParams, DriveInputs, DriveMode, InputValues, Solver};
 use antisway::fmi2::{Model, ValueReference, Values};
@@ -149,6 +150,31 @@ fn side_by_side() {
     }
 }
 
+/// `libm`'s `sin_cos` (what the models use, the same bits on every platform) against the
+/// platform's, over rope angles of the crane's range; one call per "step".
+fn math_cost() {
+    let angle = |k: &mut u32| {
+        *k = k.wrapping_add(1);
+        -0.6 + 1.2 * f64::from(*k % 1000) / 1000.0
+    };
+    let (mut i, mut j) = (0u32, 0u32);
+    common::compare(
+        " (sin_cos of a rope angle)",
+        ["libm", "platform"],
+        5,
+        2_000_000,
+        || {
+            let (s, c) = antisway::math::sin_cos(angle(&mut i));
+            s + c
+        },
+        || {
+            #[allow(clippy::disallowed_methods)]
+            let (s, c) = angle(&mut j).sin_cos();
+            s + c
+        },
+    );
+}
+
 /// Work-precision run: force mode with zero force from theta_x_0 = 0.6, theta_y_0 = -0.4
 /// rad, 10 s in 10 ms communication steps.
 const WP_STEPS: usize = 1_000;
@@ -228,5 +254,6 @@ fn main() {
     benches();
     Criterion::default().configure_from_args().final_summary();
     side_by_side();
+    math_cost();
     work_precision();
 }

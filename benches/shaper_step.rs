@@ -4,6 +4,8 @@
 //!
 //! Run with `cargo bench --bench shaper_step` after `scripts/build-fmus`. Besides
 //! criterion's report it prints both figures measured side by side and their ratio.
+// Inputs and reference values here may use the platform's libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 use antisway::fmi2::{Model, Values};
 use antisway::fmus::input_shaper::{vr, InputShaper};

@@ -13,6 +13,8 @@
 //!     cargo run --release --example fmu_cycles -- [cycles per FMU, default 1000]
 //!
 //! Needs the FMUs built first (`scripts/build-fmus`).
+// Inputs and reference values here may use the platform's libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 use antisway::fmus::{input_shaper, motion_profile, overhead_crane};
 use antisway::shaping::ShaperKind;

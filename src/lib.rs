@@ -8,6 +8,7 @@ pub mod crane;
 pub mod fmi2;
 pub mod fmus;
 pub mod instant;
+pub mod math;
 pub mod ode;
 pub mod profile;
 pub mod shaping;

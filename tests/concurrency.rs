@@ -10,6 +10,8 @@
 //! library, or any data race in it, shows up as a difference. The 8 instances of a
 //! thread run 8 different variants (parameters and inputs) and are stepped round robin,
 //! so instances of different variants also interleave on one thread.
+// Inputs and reference values here may use the platform's libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 use antisway::fmus::{input_shaper, motion_profile, overhead_crane};
 use fmi::fmi2::import::Fmi2Import;

@@ -2,6 +2,8 @@
 //! laws, pendulum periods, residual swing against the linear model's closed form, agreement
 //! with the small-angle model, RK4's order, independence of the communication step, parameter
 //! validation and failure handling.
+// Inputs and reference values here may use the platform's libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 use antisway::crane::kinematics::{payload_position, payload_velocity};
 use antisway::crane::{

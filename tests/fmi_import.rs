@@ -1,5 +1,7 @@
 //! InputShaper.fmu imported from Rust with the `fmi` crate (fmi-rs), a second importer
 //! beside fmpy. Needs the FMU built first (`scripts/build-fmus`).
+// Inputs and reference values here may use the platform's libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 use antisway::fmi2::Model;
 use antisway::fmus::input_shaper::{vr, InputShaper};

@@ -19,6 +19,8 @@
 //!
 //! Ignored by default, and run by scripts/test with
 //! `cargo test --test long_run -- --ignored` (add `--nocapture` for the figures).
+// Inputs and reference values here may use the platform's libm (clippy.toml).
+#![allow(clippy::disallowed_methods)]
 
 use antisway::fmus::{input_shaper, motion_profile, overhead_crane};
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};

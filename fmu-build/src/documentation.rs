@@ -34,8 +34,41 @@ fn unit(kind: &Kind) -> &'static str {
     }
 }
 
-/// An HTML page listing the model's variables and enumeration types.
-pub fn html(interface: &Interface) -> String {
+/// Where the list of the archive's binaries starts and ends in the page.
+const PLATFORMS_START: &str = "<ul id=\"platforms\">\n";
+const PLATFORMS_END: &str = "</ul>\n";
+
+/// The `<li>` lines of the binaries (archive paths such as `binaries/win64/X.dll`).
+fn platform_items(binaries: &[String]) -> String {
+    binaries
+        .iter()
+        .map(|b| {
+            let platform = b.split('/').nth(1).unwrap_or("?");
+            format!(
+                "<li>{}: <code>{}</code></li>\n",
+                escape(platform),
+                escape(b)
+            )
+        })
+        .collect()
+}
+
+/// `page` with its list of binaries replaced by `binaries`; `None` if the page has no
+/// such list (it was not written by fmu-build).
+pub fn with_binaries(page: &str, binaries: &[String]) -> Option<String> {
+    let start = page.find(PLATFORMS_START)? + PLATFORMS_START.len();
+    let end = start + page[start..].find(PLATFORMS_END)?;
+    Some(format!(
+        "{}{}{}",
+        &page[..start],
+        platform_items(binaries),
+        &page[end..]
+    ))
+}
+
+/// An HTML page listing the model's platforms (the `binaries` in the archive), variables
+/// and enumeration types.
+pub fn html(interface: &Interface, binaries: &[String]) -> String {
     let mut rows = String::new();
     for v in interface.variables {
         let causality = match v.causality {
@@ -67,8 +100,35 @@ pub fn html(interface: &Interface) -> String {
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n\
          <h1>{id}</h1>\n<p>{description}</p>\n\
+         <h2>Platforms</h2>\n<p>This archive carries a library for each of these platforms:</p>\n\
+         {PLATFORMS_START}{platforms}{PLATFORMS_END}\
+         <p>To add darwin64 (macOS), build the FMU on a Mac with <code>cargo run -p fmu-build --release</code> \
+         and join the two archives with <code>fmu-build merge {id}.fmu mac/{id}.fmu -o {id}.fmu</code>.</p>\n\
+         <h2>Variables</h2>\n\
          <table border=\"1\"><tr><th>name</th><th>causality</th><th>start</th><th>unit</th><th>description</th></tr>\n{rows}</table>\n{types}</body></html>\n",
         id = escape(interface.model_identifier),
         description = escape(interface.description),
+        platforms = platform_items(binaries),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use antisway::fmi2::Model;
+    use antisway::fmus::motion_profile::MotionProfile;
+
+    #[test]
+    fn the_list_of_binaries_is_written_and_can_be_replaced() {
+        let one = ["binaries/linux64/MotionProfile.so".to_string()];
+        let page = html(MotionProfile::INTERFACE, &one);
+        assert!(page.contains("<li>linux64: <code>binaries/linux64/MotionProfile.so</code></li>"));
+        let two = [
+            one[0].clone(),
+            "binaries/win64/MotionProfile.dll".to_string(),
+        ];
+        let merged = with_binaries(&page, &two).unwrap();
+        assert_eq!(merged, html(MotionProfile::INTERFACE, &two));
+        assert_eq!(with_binaries("<html></html>", &two), None);
+    }
 }

@@ -1,18 +1,24 @@
-//! fmu-build: compiles each FMU's cdylib in release mode and packages the `.fmu`
-//! archives into `target/fmu/`, then the system of all three, `target/fmu/CraneSystem.ssp`.
+//! fmu-build: compiles each FMU's cdylib in release mode for every platform this machine
+//! can build (linux64 and, cross-compiled, win64), packages the `.fmu` archives into
+//! `target/fmu/`, then the system of all three, `target/fmu/CraneSystem.ssp`.
 //!
 //! ```text
-//! cargo run -p fmu-build --release              # build and package every FMU
-//! cargo run -p fmu-build --release -- descriptions   # rewrite modelDescription/*.xml
+//! cargo run -p fmu-build --release                          # every FMU, every platform it can
+//! cargo run -p fmu-build --release -- --platforms linux64   # only these platforms
+//! cargo run -p fmu-build --release -- merge A.fmu B.fmu -o OUT.fmu   # join builds
+//! cargo run -p fmu-build --release -- descriptions          # rewrite modelDescription/*.xml
 //! ```
 
 mod archive;
 mod catalogue;
 mod documentation;
+mod merge;
+mod platform;
 mod ssp;
 
 use antisway::fmi2::{guid, model_description};
 use catalogue::{Fmu, FMUS};
+use platform::{Platform, PLATFORMS};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -31,70 +37,125 @@ fn target_dir(root: &Path) -> PathBuf {
         .unwrap_or_else(|| root.join("target"))
 }
 
-/// Compile the cdylibs of all FMUs in release mode.
-fn compile(root: &Path) -> Result<(), String> {
+/// Compile the cdylibs of all FMUs in release mode for `platform`.
+fn compile(root: &Path, platform: &Platform) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
     command
         .current_dir(root)
         .args(["build", "--release", "--locked"]);
+    if !platform.is_host() {
+        command.args(["--target", platform.rust_target]);
+    }
     for fmu in FMUS {
         command.args(["-p", fmu.package]);
     }
     let status = command
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
-    status
-        .success()
-        .then_some(())
-        .ok_or_else(|| format!("cargo build of the FMU libraries failed ({status})"))
+    status.success().then_some(()).ok_or_else(|| {
+        format!(
+            "cargo build of the FMU libraries for {} ({}) failed ({status})",
+            platform.name, platform.rust_target
+        )
+    })
 }
 
-fn package(fmu: &Fmu, target: &Path, out_dir: &Path) -> Result<PathBuf, String> {
+/// Write `<out_dir>/<modelIdentifier>.fmu` with the libraries built for `platforms`.
+fn package(
+    fmu: &Fmu,
+    platforms: &[&Platform],
+    target: &Path,
+    out_dir: &Path,
+) -> Result<PathBuf, String> {
     let interface = fmu.interface;
     interface.validate().map_err(|e| e.to_string())?;
-    let library = target
-        .join("release")
-        .join(format!("lib{}.so", fmu.library));
-    let binary =
-        std::fs::read(&library).map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+    let mut binaries = Vec::new();
+    for platform in platforms {
+        let library = platform
+            .release_dir(target)
+            .join(platform.library_file(fmu.library));
+        let bytes = std::fs::read(&library)
+            .map_err(|e| format!("cannot read {}: {e}", library.display()))?;
+        let name = format!(
+            "binaries/{}/{}.{}",
+            platform.name, interface.model_identifier, platform.extension
+        );
+        binaries.push(archive::Entry::new(&name, bytes));
+    }
+    let binary_names: Vec<String> = binaries.iter().map(|b| b.name().to_string()).collect();
+    let mut files = vec![archive::Entry::new(
+        "modelDescription.xml",
+        model_description(interface).into_bytes(),
+    )];
+    files.extend(binaries);
+    files.push(archive::Entry::new(
+        "documentation/index.html",
+        documentation::html(interface, &binary_names).into_bytes(),
+    ));
     let path = out_dir.join(format!("{}.fmu", interface.model_identifier));
-    let files = [
-        archive::Entry::new(
-            "modelDescription.xml",
-            model_description(interface).into_bytes(),
-        ),
-        archive::Entry::new(
-            &format!("binaries/linux64/{}.so", interface.model_identifier),
-            binary,
-        ),
-        archive::Entry::new(
-            "documentation/index.html",
-            documentation::html(interface).into_bytes(),
-        ),
-    ];
     archive::write(&path, &files).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     Ok(path)
 }
 
-fn build_all() -> Result<(), String> {
+/// The platforms to build: those asked for (each must be buildable here), or by default
+/// every platform this machine can build, with a note on each it cannot.
+fn choose_platforms(requested: Option<&str>) -> Result<Vec<&'static Platform>, String> {
+    if let Some(list) = requested {
+        let chosen: Vec<&Platform> = list
+            .split(',')
+            .map(|name| platform::by_name(name.trim()))
+            .collect::<Result<_, _>>()?;
+        if chosen.is_empty() {
+            return Err("--platforms needs at least one platform".into());
+        }
+        for p in &chosen {
+            p.check_buildable()?;
+        }
+        return Ok(chosen);
+    }
+    let mut chosen = Vec::new();
+    for p in PLATFORMS {
+        match p.check_buildable() {
+            Ok(()) => chosen.push(p),
+            Err(why) => println!("Not built: {why}"),
+        }
+    }
+    if chosen.is_empty() {
+        return Err(format!(
+            "none of the platforms can be built on this machine ({})",
+            platform::host_target()
+        ));
+    }
+    Ok(chosen)
+}
+
+fn build_all(requested_platforms: Option<&str>) -> Result<(), String> {
     let root = workspace_root();
     let target = target_dir(&root);
-    compile(&root)?;
+    let platforms = choose_platforms(requested_platforms)?;
+    for platform in &platforms {
+        compile(&root, platform)?;
+    }
     let out_dir = target.join("fmu");
     std::fs::create_dir_all(&out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     println!("Built:");
     for fmu in FMUS {
-        let path = package(fmu, &target, &out_dir)?;
+        let path = package(fmu, &platforms, &target, &out_dir)?;
         let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
         let shown = path.strip_prefix(&root).unwrap_or(&path);
         println!(
-            "  {}  {} kB  GUID {}  {} variables",
+            "  {}  {} kB  GUID {}  {} variables  platforms {}",
             shown.display(),
             size.div_ceil(1024),
             guid(fmu.interface),
-            fmu.interface.variables.len()
+            fmu.interface.variables.len(),
+            platforms
+                .iter()
+                .map(|p| p.name)
+                .collect::<Vec<_>>()
+                .join(", ")
         );
     }
     let system = &ssp::CRANE_SYSTEM;
@@ -137,12 +198,32 @@ fn write_descriptions() -> Result<(), String> {
     Ok(())
 }
 
+const USAGE: &str = "usage: fmu-build [build] [--platforms P1,P2]
+       fmu-build merge A.fmu B.fmu ... -o OUT.fmu
+       fmu-build descriptions
+  build         compile and package every FMU into target/fmu/ (the default), for every
+                platform this machine can build (linux64, win64), or for --platforms
+  merge         one FMU with the binaries of all inputs (builds of the same model
+                description made on other machines, e.g. darwin64 on a Mac)
+  descriptions  rewrite modelDescription/*.xml from the interface tables";
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.iter().map(String::as_str).collect::<Vec<_>>().as_slice() {
-        [] | ["build"] => build_all(),
+    let result = match args
+        .iter()
+        .map(String::as_str)
+        .collect::<Vec<_>>()
+        .as_slice()
+    {
+        [] | ["build"] => build_all(None),
+        ["--platforms", list] | ["build", "--platforms", list] => build_all(Some(list)),
+        ["merge", rest @ ..] => merge::run(rest),
         ["descriptions"] => write_descriptions(),
-        _ => Err("usage: fmu-build [build | descriptions]\n  build         compile and package every FMU into target/fmu/ (the default)\n  descriptions  rewrite modelDescription/*.xml from the interface tables".into()),
+        ["-h" | "--help" | "help"] => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        _ => Err(USAGE.into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -29,6 +29,7 @@
 use super::params::CraneParams;
 use super::rope::Rope;
 use super::state::State;
+use crate::math;
 use nalgebra::{Matrix4, Vector2, Vector4};
 
 /// The generalized accelerations and the drive forces that go with them.
@@ -52,8 +53,8 @@ impl EquationsOfMotion {
     /// Assemble `M` and `Q + Q_h` for the crane `p` with `rope` at state `s`.
     pub fn at(p: &CraneParams, rope: &Rope, s: &State) -> Self {
         let (m, l, g) = (p.m, rope.length, p.g);
-        let (sx, cx) = s[2].sin_cos();
-        let (sy, cy) = s[3].sin_cos();
+        let (sx, cx) = math::sin_cos(s[2]);
+        let (sy, cy) = math::sin_cos(s[3]);
         let (wx, wy) = (s[6], s[7]);
         let ml = m * l;
         #[rustfmt::skip]
@@ -117,8 +118,8 @@ impl EquationsOfMotion {
 /// `u . u'' = -|u'|^2`: `T = m (g cx cy - sx cy x'' - sy y'' - l'' + l (cy^2 th_x'^2 + th_y'^2))`.
 /// At rest it is `m (g - l'')`: paying the rope out with acceleration `l''` unloads it.
 pub fn rope_tension(p: &CraneParams, rope: &Rope, s: &State, q_dd: &[f64; 4]) -> f64 {
-    let (sx, cx) = s[2].sin_cos();
-    let (sy, cy) = s[3].sin_cos();
+    let (sx, cx) = math::sin_cos(s[2]);
+    let (sy, cy) = math::sin_cos(s[3]);
     let (wx, wy) = (s[6], s[7]);
     let along_rope = sx * cy * q_dd[0] + sy * q_dd[1] + rope.acceleration;
     let centripetal = rope.length * (cy * cy * wx * wx + wy * wy);
@@ -137,8 +138,8 @@ mod tests {
     /// The residuals of the four equations exactly as DESIGN.md prints them.
     fn design_residuals(p: &CraneParams, s: &State, q_dd: &[f64; 4], f: [f64; 2]) -> [f64; 4] {
         let (m, l, g) = (p.m, p.l, p.g);
-        let (sx, cx) = s[2].sin_cos();
-        let (sy, cy) = s[3].sin_cos();
+        let (sx, cx) = math::sin_cos(s[2]);
+        let (sy, cy) = math::sin_cos(s[3]);
         let (wx, wy) = (s[6], s[7]);
         let [xdd, ydd, txdd, tydd] = *q_dd;
         [

@@ -6,12 +6,13 @@
 use super::params::CraneParams;
 use super::rope::Rope;
 use super::state::{coordinates, velocities, State};
+use crate::math;
 
 /// Payload position `[x_p, y_p, z_p]` for coordinates `q = [x, y, theta_x, theta_y]` and
 /// rope length `l`: `x + l sin(th_x) cos(th_y)`, `y + l sin(th_y)`, `-l cos(th_x) cos(th_y)`.
 pub fn payload_position(l: f64, q: &[f64; 4]) -> [f64; 3] {
-    let (sx, cx) = q[2].sin_cos();
-    let (sy, cy) = q[3].sin_cos();
+    let (sx, cx) = math::sin_cos(q[2]);
+    let (sy, cy) = math::sin_cos(q[3]);
     [q[0] + l * sx * cy, q[1] + l * sy, -l * cx * cy]
 }
 
@@ -24,8 +25,8 @@ pub fn rope_direction(q: &[f64; 4]) -> [f64; 3] {
 /// Payload velocity `[x_p', y_p', z_p']` for coordinates `q` and their rates `v`, with the
 /// rope length `l` held.
 pub fn payload_velocity(l: f64, q: &[f64; 4], v: &[f64; 4]) -> [f64; 3] {
-    let (sx, cx) = q[2].sin_cos();
-    let (sy, cy) = q[3].sin_cos();
+    let (sx, cx) = math::sin_cos(q[2]);
+    let (sy, cy) = math::sin_cos(q[3]);
     let (wx, wy) = (v[2], v[3]);
     [
         v[0] + l * (cx * cy * wx - sx * sy * wy),

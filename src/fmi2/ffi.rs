@@ -11,8 +11,8 @@ use super::interface::{BaseType, ValueReference};
 use super::logging::Logger;
 use super::model::Model;
 use super::state_machine::Function;
+use super::sys::*;
 use super::values::Value;
-use fmi_sys::fmi2::*;
 use std::ffi::CStr;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 

@@ -1,6 +1,6 @@
 //! Log categories and the bridge to the master's logger callback.
 
-use fmi_sys::fmi2;
+use super::sys as fmi2;
 use std::ffi::{c_char, CString};
 
 /// A log category of the model description.

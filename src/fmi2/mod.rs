@@ -15,6 +15,7 @@ pub mod model;
 pub mod model_description;
 pub mod snapshot;
 pub mod state_machine;
+pub mod sys;
 pub mod units;
 pub mod values;
 
@@ -29,6 +30,3 @@ pub use snapshot::{SnapshotError, StateReader, StateWriter};
 pub use state_machine::{Function, State};
 pub use units::Unit;
 pub use values::{Value, Values};
-
-/// The FMI 2.0 C types, for the exported functions.
-pub use fmi_sys::fmi2 as sys;

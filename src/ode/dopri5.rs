@@ -2,6 +2,7 @@
 
 use super::combine::combine;
 use super::{all_finite, check_interval, OdeError, Outcome};
+use crate::math;
 use crate::validation::{positive, RangeError};
 
 /// Nodes c_i of the Dormand-Prince tableau.
@@ -219,7 +220,7 @@ impl DormandPrince {
         } else if dmax <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
-            (0.01 / dmax).powf(0.2)
+            math::pow(0.01 / dmax, 0.2)
         };
         (100.0 * h0).min(h1).min(h)
     }
@@ -230,7 +231,7 @@ fn controller_factor(err: f64) -> f64 {
     if err == 0.0 {
         FAC_MAX
     } else {
-        (SAFETY * err.powf(-0.2)).clamp(FAC_MIN, FAC_MAX)
+        (SAFETY * math::pow(err, -0.2)).clamp(FAC_MIN, FAC_MAX)
     }
 }
 
@@ -251,7 +252,7 @@ mod tests {
         let out = dp
             .integrate(oscillator, 0.0, &[1.0, 0.0], 10.0, None)
             .unwrap();
-        let err = (out.state[0] - 10f64.cos()).abs();
+        let err = (out.state[0] - math::cos(10f64)).abs();
         assert!(err < 1e-8, "err = {err:e}");
         assert!(out.next_step.unwrap() > 0.0);
     }

@@ -101,6 +101,7 @@ fn step<const N: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math;
 
     #[test]
     fn substeps_land_on_the_end_without_slivers() {
@@ -133,7 +134,7 @@ mod tests {
         // x' = -x over 1 s: RK4's global error is ~ h^4 / 120 * e^-1 ~ 3e-11 at h = 0.01.
         let rk = Rk4::new(0.01).unwrap();
         let out = rk.integrate(|_, x| [-x[0]], 0.0, &[1.0], 1.0).unwrap();
-        let err = (out.state[0] - (-1.0f64).exp()).abs();
+        let err = (out.state[0] - math::exp(-1.0f64)).abs();
         assert!(err < 1e-10 && err > 1e-12, "err = {err:e}");
     }
 

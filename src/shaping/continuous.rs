@@ -11,6 +11,7 @@
 //! "Vibration reduction using multi-hump input shapers", ASME J. Dyn. Sys. Meas. Control 1997
 //! (the multi-hump fits); the modified ZV as widely used in motion-control firmware (MZV).
 
+use crate::math;
 use std::f64::consts::{FRAC_1_SQRT_2, PI, SQRT_2};
 
 use super::design::{damped_fraction, DesignError};
@@ -46,7 +47,7 @@ const SINGHOSE_EI_V_TOL_MAX: f64 = 0.3;
 /// Exact for every `zeta` in [0, 1): at the design mode the three terms are `a`,
 /// `c e^{j 3 pi/4}` and `a e^{j 3 pi/2}`, whose sum is zero because `c/sqrt(2) = a`.
 pub(super) fn mzv(zeta: f64) -> ImpulseSequence {
-    let k = (-0.75 * zeta * PI / damped_fraction(zeta)).exp();
+    let k = math::exp(-0.75 * zeta * PI / damped_fraction(zeta));
     let (a, c) = (1.0 - FRAC_1_SQRT_2, SQRT_2 - 1.0);
     normalized(&[a, c * k, a * k * k], &[0.0, 0.375, 0.75])
 }
@@ -98,7 +99,7 @@ pub(super) fn two_hump_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, Desi
     check("zeta", zeta, TWO_HUMP_ZETA, |z| z <= ZETA_MAX_EI)?;
     let v = v_tol;
     if zeta == 0.0 {
-        let x = (v * v * ((1.0 - v * v).sqrt() + 1.0)).cbrt();
+        let x = math::cbrt(v * v * ((1.0 - v * v).sqrt() + 1.0));
         let a1 = (3.0 * x * x + 2.0 * x + 3.0 * v * v) / (16.0 * x);
         let a2 = 0.5 - a1;
         return Ok(normalized(&[a1, a2, a2, a1], &[0.0, 0.5, 1.0, 1.5]));

@@ -3,6 +3,7 @@
 //! shaper, as impulse sequences whose taps are half a damped period apart. The
 //! continuous-time designs (MZV, SinghoseEI, TwoHumpEI, ThreeHumpEI) are in `continuous`.
 
+use crate::math;
 use std::f64::consts::PI;
 
 use num_complex::Complex64;
@@ -198,13 +199,13 @@ fn z_domain(zeros: &[Complex64]) -> ImpulseSequence {
 
 /// `|p| = exp(-zeta pi/sqrt(1 - zeta^2))`: the mode's decay over half a damped period.
 fn pole_radius(zeta: f64) -> f64 {
-    (-zeta * PI / damped_fraction(zeta)).exp()
+    math::exp(-zeta * PI / damped_fraction(zeta))
 }
 
 /// EI zero offset Delta (fraction of `omega_n`) from the tolerance, inverting
 /// `V(omega_n) = tan^2(Delta pi/2)` of the undamped design.
 fn ei_delta(v_tol: f64) -> f64 {
-    2.0 / PI * v_tol.sqrt().atan()
+    2.0 / PI * math::atan(v_tol.sqrt())
 }
 
 /// The EI's conjugate pair `r e^{±j pi (1 - Delta)}`, `r` the damped pole's radius.
@@ -229,7 +230,7 @@ fn ei_delta(v_tol: f64) -> f64 {
 /// which splits the `V <= V_tol` band in two, and above `zeta` of about 0.5 no positive taps
 /// reach `V_tol` at all.
 fn ei_zeros(r: f64, delta: f64) -> Vec<Complex64> {
-    let zero = Complex64::from_polar(r, PI * (1.0 - delta));
+    let zero = math::from_polar(r, PI * (1.0 - delta));
     vec![zero, zero.conj()]
 }
 
@@ -283,7 +284,7 @@ pub(super) mod tests {
 
     /// Damped ZV^n closed form: A_k = C(n, k) K^k / (1 + K)^n, K = exp(-zeta pi/sqrt(1-zeta^2)).
     fn damped_zv_family(n: u32, zeta: f64) -> Vec<f64> {
-        let k = (-zeta * PI / (1.0 - zeta * zeta).sqrt()).exp();
+        let k = math::exp(-zeta * PI / (1.0 - zeta * zeta).sqrt());
         (0..=n)
             .map(|i| binomial(n, i) * k.powi(i as i32) / (1.0 + k).powi(n as i32))
             .collect()
@@ -378,7 +379,7 @@ pub(super) mod tests {
         // paper rounds to 0.14 (and Delta = 0.14 gives tan^2(0.07 pi) = 4.996 %).
         assert!((ei_delta(V_TOL) - 0.14).abs() < 1e-3);
         assert!((ei_delta(V_TOL) - 0.140_049).abs() < 1e-6);
-        assert!(((0.07 * PI).tan().powi(2) - 0.049_964).abs() < 1e-6);
+        assert!((math::tan(0.07 * PI).powi(2) - 0.049_964).abs() < 1e-6);
     }
 
     #[test]
@@ -453,7 +454,7 @@ pub(super) mod tests {
         // V(omega_n) = 2 r^2 (1 - c)/(1 + 2 r c + r^2), r = K, c = cos(Delta pi): below V_tol
         // for zeta > 0, equal to it for zeta = 0 (tan^2(Delta pi/2)).
         for v_tol in [0.01, V_TOL, 0.2] {
-            let c = (ei_delta(v_tol) * PI).cos();
+            let c = math::cos(ei_delta(v_tol) * PI);
             for zeta in [0.0, 0.05, 0.1, 0.3, 0.6] {
                 let r = pole_radius(zeta);
                 let expected = 2.0 * r * r * (1.0 - c) / (1.0 + 2.0 * r * c + r * r);

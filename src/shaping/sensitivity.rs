@@ -1,6 +1,7 @@
 //! Residual vibration of an impulse sequence and the width of its insensitivity band
 //! (DESIGN.md section 3, the paper's eq. 4 and Fig. 1).
 
+use crate::math;
 use std::f64::consts::PI;
 
 use num_complex::Complex64;
@@ -31,11 +32,11 @@ pub fn residual_vibration(shaper: &ImpulseSequence, omega: f64, zeta: f64) -> f6
     let omega_d = omega * ((1.0 - zeta) * (1.0 + zeta)).sqrt();
     let s = Complex64::new(zeta * omega, omega_d);
     let t_n = shaper.duration();
-    shaper
+    let sum = shaper
         .iter()
-        .map(|(a, t)| a * (s * (t - t_n)).exp())
-        .sum::<Complex64>()
-        .norm()
+        .map(|(a, t)| a * math::complex_exp(s * (t - t_n)))
+        .sum::<Complex64>();
+    math::norm(sum)
 }
 
 /// Width of the band of `omega/omega_n` where `V <= level`: the connected interval around
@@ -155,10 +156,13 @@ mod tests {
         for (omega, zeta) in [(0.3_f64, 0.0_f64), (1.7, 0.05), (4.0, 0.3), (9.0, 0.7)] {
             let omega_d = omega * (1.0 - zeta * zeta).sqrt();
             let (c, sn) = s.iter().fold((0.0, 0.0), |(c, sn), (a, t)| {
-                let e = a * (zeta * omega * t).exp();
-                (c + e * (omega_d * t).cos(), sn + e * (omega_d * t).sin())
+                let e = a * math::exp(zeta * omega * t);
+                (
+                    c + e * math::cos(omega_d * t),
+                    sn + e * math::sin(omega_d * t),
+                )
             });
-            let literal = (-zeta * omega * s.duration()).exp() * c.hypot(sn);
+            let literal = math::exp(-zeta * omega * s.duration()) * math::hypot(c, sn);
             let v = residual_vibration(&s, omega, zeta);
             assert!((v - literal).abs() < 1e-14, "{v} vs {literal}");
         }
@@ -169,7 +173,7 @@ mod tests {
         // zeta = 0: ZV V = |cos(pi x/2)|, ZVD V = cos^2(pi x/2), x = omega/omega_n.
         for i in 0..=300 {
             let x = 0.01 * f64::from(i);
-            let cos = (PI * x / 2.0).cos();
+            let cos = math::cos(PI * x / 2.0);
             let zv = residual_vibration(&undamped(ShaperKind::Zv), x * omega_n(), 0.0);
             let zvd = residual_vibration(&undamped(ShaperKind::Zvd), x * omega_n(), 0.0);
             assert!((zv - cos.abs()).abs() < 1e-12);
@@ -192,7 +196,7 @@ mod tests {
         for level in [1e-3, 0.05, 0.2] {
             for (n, kind) in (1..=4).zip(family) {
                 let width = insensitivity(&undamped(kind), omega_n(), 0.0, level);
-                let closed = 4.0 / PI * level.powf(1.0 / f64::from(n)).asin();
+                let closed = 4.0 / PI * math::asin(math::pow(level, 1.0 / f64::from(n)));
                 assert!((width - closed).abs() < 1e-10, "{}: {width}", kind.name());
             }
         }

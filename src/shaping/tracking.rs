@@ -177,6 +177,7 @@ fn check_frequency(value: f64, min: f64) -> Result<(), TrackingError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math;
     use crate::shaping::design::{design, ShaperKind};
     use crate::shaping::DelayLine;
 
@@ -415,7 +416,7 @@ mod tests {
         for k in 0..50_000 {
             let t = f64::from(k) * 0.01;
             history.record(t, f64::from(k % 5), 0.0, shaper.horizon());
-            let f = F_MIN + 0.5 * (1.0 + (0.1 * t).sin());
+            let f = F_MIN + 0.5 * (1.0 + math::sin(0.1 * t));
             shaper.advance(0.01, f).unwrap();
         }
         assert!(history.len() <= 2002, "{}", history.len());

@@ -1,4 +1,5 @@
-"""The built archives: layout, exported symbols and GUID stability of each FMU."""
+"""The built archives: layout, exported symbols, imported DLLs and GUID stability of each
+FMU, for every platform it carries (linux64 and win64)."""
 
 import re
 import subprocess
@@ -6,6 +7,7 @@ import zipfile
 
 import pytest
 from fmpy import read_model_description
+from fmpy.validation import validate_fmu
 
 from conftest import ROOT, fmu_path
 
@@ -27,34 +29,98 @@ CO_SIMULATION = """
 FMI2_FUNCTIONS = {"fmi2" + name for name in (COMMON + CO_SIMULATION).split()}
 
 
-def library(name):
-    return f"binaries/linux64/{name}.so"
+PLATFORMS = {"linux64": "so", "win64": "dll"}
+
+
+def library(name, platform):
+    return f"binaries/{platform}/{name}.{PLATFORMS[platform]}"
 
 
 @pytest.mark.parametrize("name", FMUS)
-def test_archive_holds_exactly_the_description_the_library_and_the_documentation(name):
+def test_archive_holds_exactly_the_description_one_library_per_platform_and_the_documentation(name):
     with zipfile.ZipFile(fmu_path(name)) as z:
         names = z.namelist()
-        assert sorted(names) == sorted(["modelDescription.xml", library(name), "documentation/index.html"])
+        libraries = [library(name, p) for p in PLATFORMS]
+        assert sorted(names) == sorted(["modelDescription.xml", *libraries, "documentation/index.html"])
         assert not any("\\" in n for n in names)
         assert f'modelIdentifier="{name}"' in z.read("modelDescription.xml").decode()
-        elf = z.read(library(name))[:20]
+        elf = z.read(library(name, "linux64"))[:20]
+        pe = z.read(library(name, "win64"))
+        documentation = z.read("documentation/index.html").decode()
     # ELF, 64-bit, little endian, a shared object (ET_DYN) for x86-64: what linux64 means.
     assert elf[:4] == b"\x7fELF" and elf[4] == 2 and elf[5] == 1
     assert int.from_bytes(elf[16:18], "little") == 3 and int.from_bytes(elf[18:20], "little") == 62
+    # PE (MZ stub, then "PE\0\0" at e_lfanew), machine x86-64 (0x8664), a DLL
+    # (IMAGE_FILE_DLL, 0x2000 in the characteristics): what win64 means.
+    pe_offset = int.from_bytes(pe[0x3C:0x40], "little")
+    assert pe[:2] == b"MZ" and pe[pe_offset : pe_offset + 4] == b"PE\0\0"
+    assert int.from_bytes(pe[pe_offset + 4 : pe_offset + 6], "little") == 0x8664
+    assert int.from_bytes(pe[pe_offset + 22 : pe_offset + 24], "little") & 0x2000
+    # The documentation lists the platforms the archive carries.
+    for platform in PLATFORMS:
+        assert f"<li>{platform}: <code>{library(name, platform)}</code></li>" in documentation
 
 
 @pytest.mark.parametrize("name", FMUS)
-def test_library_exports_exactly_the_fmi2_co_simulation_functions(name, tmp_path):
-    assert len(FMI2_FUNCTIONS) == 34
-    with zipfile.ZipFile(fmu_path(name)) as z:
-        path = z.extract(library(name), tmp_path)
+def test_fmpy_validates_the_fmu_and_sees_both_platforms(name):
+    assert validate_fmu(str(fmu_path(name))) == []
+    from fmpy import supported_platforms
+
+    assert set(supported_platforms(str(fmu_path(name)))) >= set(PLATFORMS)
+
+
+def elf_exports(path):
     listing = subprocess.run(
         ["nm", "-D", "--defined-only", path], check=True, capture_output=True, text=True
     ).stdout
-    symbols = {line.split()[-1] for line in listing.splitlines() if line.strip()}
+    return {line.split()[-1] for line in listing.splitlines() if line.strip()}
+
+
+def pe_tables(path):
+    """The exported names and imported DLLs of a PE file, from mingw's objdump."""
+    listing = subprocess.run(
+        ["x86_64-w64-mingw32-objdump", "-p", path], check=True, capture_output=True, text=True
+    ).stdout
+    imports = {m.lower() for m in re.findall(r"^\s*DLL Name: (\S+)$", listing, re.M)}
+    names = listing.split("[Ordinal/Name Pointer] Table", 1)[1]
+    exports = set(re.findall(r"^\s*\[\s*\d+\] (\S+)$", names.split("\n\n", 1)[0], re.M))
+    return exports, imports
+
+
+@pytest.mark.parametrize("platform", PLATFORMS)
+@pytest.mark.parametrize("name", FMUS)
+def test_library_exports_exactly_the_fmi2_co_simulation_functions(name, platform, tmp_path):
+    assert len(FMI2_FUNCTIONS) == 34
+    with zipfile.ZipFile(fmu_path(name)) as z:
+        path = z.extract(library(name, platform), tmp_path)
+    symbols = elf_exports(path) if platform == "linux64" else pe_tables(path)[0]
     assert symbols - FMI2_FUNCTIONS == set(), "exported beyond FMI 2.0"
     assert FMI2_FUNCTIONS - symbols == set(), "FMI 2.0 functions missing"
+
+
+# DLLs that every 64-bit Windows 10 and 11 has in system32 (the api-ms-win-* names are
+# API sets the loader resolves itself). A mingw runtime DLL (libgcc_s_seh-1.dll,
+# libwinpthread-1.dll, libstdc++-6.dll) would have to ship next to the FMU's DLL and is
+# not allowed.
+WINDOWS_10_SYSTEM_DLLS = {
+    "kernel32.dll",
+    "ntdll.dll",
+    "msvcrt.dll",
+    "bcryptprimitives.dll",
+    "userenv.dll",
+    "ws2_32.dll",
+    "advapi32.dll",
+    "api-ms-win-core-synch-l1-2-0.dll",
+}
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_the_dll_needs_only_dlls_that_every_windows_10_has(name, tmp_path):
+    with zipfile.ZipFile(fmu_path(name)) as z:
+        path = z.extract(library(name, "win64"), tmp_path)
+    imports = pe_tables(path)[1]
+    assert "kernel32.dll" in imports  # the listing was read
+    assert imports - WINDOWS_10_SYSTEM_DLLS == set(), "imports a DLL Windows does not ship"
 
 
 def fnv1a_128(data):

@@ -1,0 +1,188 @@
+//! The platforms an FMU can carry binaries for, and whether this machine can build them.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// One FMI 2.0 platform: the `binaries/<name>/` folder and how to build its library.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Platform {
+    /// The folder name of the FMI 2.0 standard (`linux64`, `win64`, `darwin64`).
+    pub name: &'static str,
+    /// The Rust target triple that builds it.
+    pub rust_target: &'static str,
+    /// The library's file name before the crate name (`lib` or nothing).
+    prefix: &'static str,
+    /// The library's extension.
+    pub extension: &'static str,
+    /// The C linker cargo uses for this target when it is not the host's.
+    linker: &'static str,
+    /// What to install to get the linker, as a user would type it.
+    linker_install: &'static str,
+}
+
+/// Every platform fmu-build knows, in the order binaries are packed.
+pub const PLATFORMS: &[Platform] = &[
+    Platform {
+        name: "linux64",
+        rust_target: "x86_64-unknown-linux-gnu",
+        prefix: "lib",
+        extension: "so",
+        linker: "cc",
+        linker_install: "apt-get install gcc",
+    },
+    Platform {
+        name: "win64",
+        rust_target: "x86_64-pc-windows-gnu",
+        prefix: "",
+        extension: "dll",
+        linker: "x86_64-w64-mingw32-gcc",
+        linker_install: "apt-get install gcc-mingw-w64-x86-64 (scripts/install-deps does)",
+    },
+    Platform {
+        name: "darwin64",
+        rust_target: "x86_64-apple-darwin",
+        prefix: "lib",
+        extension: "dylib",
+        linker: "cc",
+        linker_install: "build on a Mac with the Xcode command line tools, then `fmu-build merge`",
+    },
+];
+
+/// The platform called `name`, or a message listing the known ones.
+pub fn by_name(name: &str) -> Result<&'static Platform, String> {
+    PLATFORMS.iter().find(|p| p.name == name).ok_or_else(|| {
+        let known: Vec<_> = PLATFORMS.iter().map(|p| p.name).collect();
+        format!(
+            "unknown platform '{name}': the known platforms are {}",
+            known.join(", ")
+        )
+    })
+}
+
+/// The Rust target triple this fmu-build was compiled for (the host).
+pub fn host_target() -> &'static str {
+    env!("TARGET_TRIPLE")
+}
+
+impl Platform {
+    /// Whether this is the machine's own platform (built without `--target`).
+    pub fn is_host(&self) -> bool {
+        self.rust_target == host_target()
+    }
+
+    /// The file name of the library of the crate `library` (`lib<library>.so`, ...).
+    pub fn library_file(&self, library: &str) -> String {
+        format!("{}{library}.{}", self.prefix, self.extension)
+    }
+
+    /// Where `cargo build --release` leaves the libraries for this platform.
+    pub fn release_dir(&self, target_dir: &Path) -> PathBuf {
+        if self.is_host() {
+            target_dir.join("release")
+        } else {
+            target_dir.join(self.rust_target).join("release")
+        }
+    }
+
+    /// `Ok` if this machine can build the platform, or why not and how to fix it.
+    pub fn check_buildable(&self) -> Result<(), String> {
+        if self.is_host() {
+            return Ok(());
+        }
+        let why = |reason: String| {
+            format!(
+                "{} ({}) cannot be built here: {reason}",
+                self.name, self.rust_target
+            )
+        };
+        if self.name == "darwin64" {
+            return Err(why(format!(
+                "it needs Apple's SDK; {}",
+                self.linker_install
+            )));
+        }
+        if !rust_std_installed(self.rust_target) {
+            return Err(why(format!(
+                "the Rust standard library for {t} is not installed; install it with `rustup target add {t}`",
+                t = self.rust_target
+            )));
+        }
+        if !on_path(self.linker) {
+            return Err(why(format!(
+                "its linker {} is not on PATH; install it with `{}`",
+                self.linker, self.linker_install
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Whether rustc has the standard library of `target` (its rustlib folder exists).
+fn rust_std_installed(target: &str) -> bool {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let Ok(output) = Command::new(rustc).args(["--print", "sysroot"]).output() else {
+        return false;
+    };
+    let sysroot = String::from_utf8_lossy(&output.stdout).trim().to_string();
+    Path::new(&sysroot)
+        .join("lib/rustlib")
+        .join(target)
+        .join("lib")
+        .is_dir()
+}
+
+/// Whether `program` is an executable file in one of the PATH folders.
+fn on_path(program: &str) -> bool {
+    std::env::var_os("PATH")
+        .is_some_and(|path| std::env::split_paths(&path).any(|dir| dir.join(program).is_file()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn platform_names_are_found_and_unknown_ones_listed() {
+        assert_eq!(
+            by_name("win64").unwrap().rust_target,
+            "x86_64-pc-windows-gnu"
+        );
+        let message = by_name("win32").unwrap_err();
+        assert!(message.contains("'win32'") && message.contains("linux64, win64, darwin64"));
+    }
+
+    #[test]
+    fn library_files_follow_each_platforms_convention() {
+        let names: Vec<_> = PLATFORMS.iter().map(|p| p.library_file("shaper")).collect();
+        assert_eq!(names, ["libshaper.so", "shaper.dll", "libshaper.dylib"]);
+    }
+
+    #[test]
+    fn the_host_builds_and_darwin_explains_itself_on_linux() {
+        let host = PLATFORMS.iter().find(|p| p.is_host());
+        if let Some(host) = host {
+            assert_eq!(host.check_buildable(), Ok(()));
+        }
+        if host_target().contains("linux") {
+            let message = by_name("darwin64").unwrap().check_buildable().unwrap_err();
+            assert!(message.contains("darwin64") && message.contains("fmu-build merge"));
+        }
+    }
+
+    #[test]
+    fn a_missing_target_says_how_to_install_it() {
+        let bogus = Platform {
+            name: "test64",
+            rust_target: "x86_64-unknown-none-test",
+            prefix: "",
+            extension: "bin",
+            linker: "cc",
+            linker_install: "",
+        };
+        let message = bogus.check_buildable().unwrap_err();
+        assert!(
+            message.contains("rustup target add x86_64-unknown-none-test"),
+            "{message}"
+        );
+    }
+}
