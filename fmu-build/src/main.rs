@@ -102,13 +102,12 @@ fn package(
 /// every platform this machine can build, with a note on each it cannot.
 fn choose_platforms(requested: Option<&str>) -> Result<Vec<&'static Platform>, String> {
     if let Some(list) = requested {
-        let chosen: Vec<&Platform> = list
+        let named: Vec<&Platform> = list
             .split(',')
             .map(|name| platform::by_name(name.trim()))
             .collect::<Result<_, _>>()?;
-        if chosen.is_empty() {
-            return Err("--platforms needs at least one platform".into());
-        }
+        // In the packing order, each once.
+        let chosen: Vec<&Platform> = PLATFORMS.iter().filter(|p| named.contains(p)).collect();
         for p in &chosen {
             p.check_buildable()?;
         }
