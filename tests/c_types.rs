@@ -1,7 +1,8 @@
 //! The FMI 2.0 C types of `antisway::fmi2::sys` (declared by hand so that the FMU
 //! libraries do not link `fmi-sys`) against `fmi-sys`'s bindgen output of the standard's
 //! headers: every exported function must have the header's signature, and every type,
-//! constant and struct layout must agree. A mismatch fails to compile or fails here.
+//! constant and struct layout must agree. The signatures and types are checked at compile
+//! time (a mismatch does not build); the constants and layout when the tests run.
 
 use antisway::fmi2::sys as ours;
 use fmi_sys::fmi2 as header;
@@ -80,8 +81,11 @@ fn every_exported_function_has_the_signature_of_the_standard_header() {
 fn the_callback_struct_has_the_header_layout() {
     // Coercing the header's callback types into ours fails to compile if they differ.
     let logger: ours::fmi2CallbackLogger = None::<header::fmi2CallbackLogger>.flatten();
+    let allocate: ours::fmi2CallbackAllocateMemory =
+        None::<header::fmi2CallbackAllocateMemory>.flatten();
+    let free: ours::fmi2CallbackFreeMemory = None::<header::fmi2CallbackFreeMemory>.flatten();
     let step_finished: ours::fmi2StepFinished = None::<header::fmi2StepFinished>.flatten();
-    assert!(logger.is_none() && step_finished.is_none());
+    assert!(logger.is_none() && allocate.is_none() && free.is_none() && step_finished.is_none());
     type O = ours::fmi2CallbackFunctions;
     type H = header::fmi2CallbackFunctions;
     assert_eq!(
@@ -139,8 +143,4 @@ fn the_status_type_and_kind_constants_are_the_headers() {
     for (a, b) in statuses.into_iter().chain(types).chain(kinds) {
         assert_eq!(a, b);
     }
-    assert_eq!(
-        (ours::fmi2True, ours::fmi2False),
-        (header::fmi2True, header::fmi2False)
-    );
 }

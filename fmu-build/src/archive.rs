@@ -32,7 +32,18 @@ impl Entry {
     }
 }
 
-/// Every file of the archive at `path`, in archive order (folders are left out).
+/// Whether `name` is a relative path inside the archive: forward slashes, no `..`, not
+/// absolute (what a `.fmu` may hold, and safe to extract).
+fn is_enclosed(name: &str) -> bool {
+    !name.is_empty()
+        && !name.starts_with('/')
+        && !name.contains('\\')
+        && !name.contains(':')
+        && name.split('/').all(|part| part != "..")
+}
+
+/// Every file of the archive at `path`, in archive order (folders are left out); an entry
+/// whose name leaves the archive's folder is refused.
 pub fn read(path: &Path) -> Result<Vec<Entry>, String> {
     let shown = path.display();
     let file = std::fs::File::open(path).map_err(|e| format!("cannot open {shown}: {e}"))?;
@@ -50,6 +61,12 @@ pub fn read(path: &Path) -> Result<Vec<Entry>, String> {
             .name()
             .map_err(|e| format!("entry {i} of {shown} has no usable name: {e}"))?
             .to_string();
+        if !is_enclosed(&name) {
+            return Err(format!(
+                "{shown} holds an entry named {name:?}: archive paths must be relative, with \
+                 forward slashes and no '..'"
+            ));
+        }
         let mut bytes = Vec::new();
         file.read_to_end(&mut bytes)
             .map_err(|e| format!("cannot read {name} in {shown}: {e}"))?;
@@ -76,4 +93,38 @@ pub fn write(path: &Path, entries: &[Entry]) -> zip::result::ZipResult<()> {
     zip.finish()?;
     std::fs::rename(&temporary, path)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn only_relative_forward_slash_names_are_enclosed() {
+        assert!(is_enclosed("binaries/win64/M.dll"));
+        for bad in [
+            "",
+            "/etc/passwd",
+            "../x",
+            "binaries/../../x",
+            "binaries\\win64\\M.dll",
+            "C:/x",
+        ] {
+            assert!(!is_enclosed(bad), "{bad}");
+        }
+    }
+
+    #[test]
+    fn an_archive_written_reads_back_entry_for_entry() {
+        let dir = std::env::temp_dir().join(format!("fmu-build-archive-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("a.zip");
+        let entries = [
+            Entry::new("a.txt", b"one".to_vec()),
+            Entry::new("b/c.bin", vec![0, 1, 2]),
+        ];
+        write(&path, &entries).unwrap();
+        assert_eq!(read(&path).unwrap(), entries);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

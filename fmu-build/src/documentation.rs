@@ -43,7 +43,7 @@ fn platform_items(binaries: &[String]) -> String {
     binaries
         .iter()
         .map(|b| {
-            let platform = b.split('/').nth(1).unwrap_or("?");
+            let platform = crate::platform::folder_of(b).unwrap_or("?");
             format!(
                 "<li>{}: <code>{}</code></li>\n",
                 escape(platform),
@@ -102,8 +102,9 @@ pub fn html(interface: &Interface, binaries: &[String]) -> String {
          <h1>{id}</h1>\n<p>{description}</p>\n\
          <h2>Platforms</h2>\n<p>This archive carries a library for each of these platforms:</p>\n\
          {PLATFORMS_START}{platforms}{PLATFORMS_END}\
-         <p>To add darwin64 (macOS), build the FMU on a Mac with <code>cargo run -p fmu-build --release</code> \
-         and join the two archives with <code>fmu-build merge {id}.fmu mac/{id}.fmu -o {id}.fmu</code>.</p>\n\
+         <p>A platform not listed here, such as darwin64 (macOS), is added by building the FMU there \
+         (on a Mac: <code>cargo run -p fmu-build --release -- --platforms darwin64</code>) \
+         and joining the archives with <code>fmu-build merge {id}.fmu mac/{id}.fmu -o {id}.fmu</code>.</p>\n\
          <h2>Variables</h2>\n\
          <table border=\"1\"><tr><th>name</th><th>causality</th><th>start</th><th>unit</th><th>description</th></tr>\n{rows}</table>\n{types}</body></html>\n",
         id = escape(interface.model_identifier),

@@ -3,6 +3,7 @@
 
 use crate::archive::{self, Entry};
 use crate::documentation;
+use crate::platform::folder_of;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -38,13 +39,6 @@ impl Input {
                 )
             })
     }
-}
-
-/// The platform folder of a `binaries/<platform>/<file>` path.
-fn platform_of(name: &str) -> Option<&str> {
-    let rest = name.strip_prefix("binaries/")?;
-    let (platform, file) = rest.split_once('/')?;
-    (!file.is_empty()).then_some(platform)
 }
 
 /// Where two byte strings first differ, for a message.
@@ -94,11 +88,19 @@ pub fn merge(inputs: &[Input]) -> Result<Vec<Entry>, String> {
     let mut others: BTreeMap<&str, (&str, &Entry)> = BTreeMap::new();
     for (index, input) in inputs.iter().enumerate() {
         let mut platforms_here = Vec::new();
+        let mut names = std::collections::BTreeSet::new();
         for entry in &input.entries {
+            if !names.insert(entry.name()) {
+                return Err(format!(
+                    "{} holds {} twice: it is not a well-formed FMU",
+                    input.label,
+                    entry.name()
+                ));
+            }
             if entry.name() == MODEL_DESCRIPTION {
                 continue;
             }
-            if let Some(platform) = platform_of(entry.name()) {
+            if let Some(platform) = folder_of(entry.name()) {
                 if let Some(&earlier) = platform_source.get(platform) {
                     return Err(format!(
                         "platform {platform} is in both {} and {}: merge takes each platform \
@@ -185,10 +187,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     let merged = merge(&inputs)?;
     archive::write(&output, &merged)
         .map_err(|e| format!("cannot write {}: {e}", output.display()))?;
-    let platforms: Vec<_> = merged
-        .iter()
-        .filter_map(|e| platform_of(e.name()))
-        .collect();
+    let platforms: Vec<_> = merged.iter().filter_map(|e| folder_of(e.name())).collect();
     println!(
         "Merged {} FMUs into {}: platforms {}",
         inputs.len(),
@@ -316,6 +315,24 @@ mod tests {
         let message = merge(&[a, b]).unwrap_err();
         assert!(
             message.contains("resources/table.csv differs between a.fmu and b.fmu"),
+            "{message}"
+        );
+    }
+
+    #[test]
+    fn a_name_twice_in_one_input_is_refused() {
+        let a = fmu(
+            "a.fmu",
+            MD,
+            &[
+                ("binaries/linux64/M.so", "elf"),
+                ("binaries/linux64/M.so", "elf2"),
+            ],
+        );
+        let b = fmu("b.fmu", MD, &[("binaries/win64/M.dll", "pe")]);
+        let message = merge(&[a, b]).unwrap_err();
+        assert!(
+            message.contains("a.fmu holds binaries/linux64/M.so twice"),
             "{message}"
         );
     }

@@ -18,6 +18,8 @@ pub struct Platform {
     linker: &'static str,
     /// What to install to get the linker, as a user would type it.
     linker_install: &'static str,
+    /// The only host OS (`std::env::consts::OS`) that can build it, if any.
+    host_os: Option<&'static str>,
 }
 
 /// Every platform fmu-build knows, in the order binaries are packed.
@@ -29,6 +31,7 @@ pub const PLATFORMS: &[Platform] = &[
         extension: "so",
         linker: "cc",
         linker_install: "apt-get install gcc",
+        host_os: None,
     },
     Platform {
         name: "win64",
@@ -37,6 +40,7 @@ pub const PLATFORMS: &[Platform] = &[
         extension: "dll",
         linker: "x86_64-w64-mingw32-gcc",
         linker_install: "apt-get install gcc-mingw-w64-x86-64 (scripts/install-deps does)",
+        host_os: None,
     },
     Platform {
         name: "darwin64",
@@ -44,7 +48,8 @@ pub const PLATFORMS: &[Platform] = &[
         prefix: "lib",
         extension: "dylib",
         linker: "cc",
-        linker_install: "build on a Mac with the Xcode command line tools, then `fmu-build merge`",
+        linker_install: "xcode-select --install",
+        host_os: Some("macos"),
     },
 ];
 
@@ -57,6 +62,13 @@ pub fn by_name(name: &str) -> Result<&'static Platform, String> {
             known.join(", ")
         )
     })
+}
+
+/// The platform folder of an archive path `binaries/<platform>/<file>`.
+pub fn folder_of(archive_path: &str) -> Option<&str> {
+    let rest = archive_path.strip_prefix("binaries/")?;
+    let (platform, file) = rest.split_once('/')?;
+    (!file.is_empty()).then_some(platform)
 }
 
 /// The Rust target triple this fmu-build was compiled for (the host).
@@ -95,11 +107,15 @@ impl Platform {
                 self.name, self.rust_target
             )
         };
-        if self.name == "darwin64" {
-            return Err(why(format!(
-                "it needs Apple's SDK; {}",
-                self.linker_install
-            )));
+        if let Some(os) = self.host_os {
+            if std::env::consts::OS != os {
+                return Err(why(format!(
+                    "it is built on {os} only (Apple's SDK); build it there with \
+                     `cargo run -p fmu-build --release -- --platforms {}`, then join the \
+                     archives with `fmu-build merge`",
+                    self.name
+                )));
+            }
         }
         if !rust_std_installed(self.rust_target) {
             return Err(why(format!(
@@ -152,6 +168,13 @@ mod tests {
     }
 
     #[test]
+    fn binaries_are_told_by_their_folder() {
+        assert_eq!(folder_of("binaries/win64/M.dll"), Some("win64"));
+        assert_eq!(folder_of("binaries/win64/"), None);
+        assert_eq!(folder_of("documentation/index.html"), None);
+    }
+
+    #[test]
     fn library_files_follow_each_platforms_convention() {
         let names: Vec<_> = PLATFORMS.iter().map(|p| p.library_file("shaper")).collect();
         assert_eq!(names, ["libshaper.so", "shaper.dll", "libshaper.dylib"]);
@@ -178,6 +201,7 @@ mod tests {
             extension: "bin",
             linker: "cc",
             linker_install: "",
+            host_os: None,
         };
         let message = bogus.check_buildable().unwrap_err();
         assert!(

@@ -3,8 +3,9 @@
 //!
 //! Declared here rather than taken from `fmi-sys`: with its `fmi2` feature `fmi-sys`
 //! defines a `#[no_mangle]` function of its own (`callback_log`) that every cdylib linking
-//! it exports, and a Windows DLL cannot hide it (the ELF version script has no PE
-//! counterpart). Without `fmi-sys`, the FMUs also build without bindgen and libclang.
+//! it exports. On ELF a linker version script hid it; on PE the exports come from the
+//! `.def` file rustc writes, which lists it, and no linker flag takes it out again.
+//! Without `fmi-sys`, the FMUs also build without bindgen and libclang.
 //! `tests/c_types.rs` checks every declaration and every exported function signature
 //! against `fmi-sys`'s bindings of the standard's headers.
 
@@ -24,7 +25,7 @@ pub type fmi2ValueReference = c_uint;
 pub type fmi2Real = f64;
 /// An Integer (and Enumeration) value.
 pub type fmi2Integer = c_int;
-/// A Boolean value: [`fmi2True`] or [`fmi2False`].
+/// A Boolean value: 1 (fmi2True) or 0 (fmi2False).
 pub type fmi2Boolean = c_int;
 /// A character of a string.
 pub type fmi2Char = c_char;
@@ -32,11 +33,6 @@ pub type fmi2Char = c_char;
 pub type fmi2String = *const fmi2Char;
 /// A byte of a serialized FMU state.
 pub type fmi2Byte = c_char;
-
-/// `fmi2True`, as the standard's macro (an unsigned literal).
-pub const fmi2True: c_uint = 1;
-/// `fmi2False`, as the standard's macro.
-pub const fmi2False: c_uint = 0;
 
 /// The status of every fmi2 call.
 pub type fmi2Status = c_uint;

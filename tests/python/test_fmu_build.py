@@ -4,6 +4,7 @@ and runs; inputs that are not builds of the same FMU, or carry a platform twice,
 refused with a message and no output is written. `--platforms` names what it does not
 know."""
 
+import re
 import subprocess
 import zipfile
 
@@ -27,12 +28,20 @@ def merge(*args):
 
 
 def only(source, platform, out):
-    """A copy of `source` without the binaries of the other platforms."""
+    """A copy of `source` as a build for `platform` alone: without the binaries of the
+    other platforms, and with a documentation page that lists only its own."""
     with zipfile.ZipFile(source) as z, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as w:
         for info in z.infolist():
+            data = z.read(info.filename)
             if info.filename.startswith("binaries/") and not info.filename.startswith(f"binaries/{platform}/"):
                 continue
-            w.writestr(info, z.read(info.filename))
+            if info.filename == "documentation/index.html":
+                page = data.decode()
+                others = re.findall(r"<li>(\w+): <code>[^<]*</code></li>\n", page)
+                assert set(others) == {"linux64", "win64"}
+                page = re.sub(rf"<li>(?!{platform}:)\w+: <code>[^<]*</code></li>\n", "", page)
+                data = page.encode()
+            w.writestr(info, data)
     return out
 
 
@@ -46,6 +55,7 @@ def test_two_single_platform_builds_merge_into_the_original(tmp_path):
     linux = only(original, "linux64", tmp_path / "linux.fmu")
     windows = only(original, "win64", tmp_path / "windows.fmu")
     assert supported_platforms(str(linux)) == ["linux64"]
+    assert b"binaries/win64" not in contents(linux)["documentation/index.html"]
     out = tmp_path / "InputShaper.fmu"
     done = merge(linux, windows, "-o", out)
     assert done.returncode == 0, done.stderr
