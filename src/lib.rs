@@ -6,6 +6,7 @@
 
 pub mod crane;
 pub mod fmi2;
+pub mod fmi3;
 pub mod fmus;
 pub mod instant;
 pub mod math;

@@ -2,6 +2,7 @@
 //! tables are consistent.
 
 use antisway::fmi2::{guid, model_description, Interface, Model, Values};
+use antisway::fmi3;
 use antisway::fmus::input_shaper::InputShaper;
 use antisway::fmus::motion_profile::MotionProfile;
 use antisway::fmus::overhead_crane::OverheadCrane;
@@ -19,15 +20,24 @@ fn interfaces() -> Vec<&'static Interface> {
 fn checked_in_descriptions_match_the_generated_ones() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("modelDescription");
     for interface in interfaces() {
-        let path = dir.join(format!("{}.xml", interface.model_identifier));
-        let checked_in = std::fs::read_to_string(&path)
-            .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
-        assert!(
-            checked_in == model_description(interface),
-            "{} drifted from the interface table in src/fmus: regenerate it with \
+        let file = format!("{}.xml", interface.model_identifier);
+        let versions = [
+            (dir.join(&file), model_description(interface)),
+            (
+                dir.join("fmi3").join(&file),
+                fmi3::model_description(interface),
+            ),
+        ];
+        for (path, generated) in versions {
+            let checked_in = std::fs::read_to_string(&path)
+                .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
+            assert!(
+                checked_in == generated,
+                "{} drifted from the interface table in src/fmus: regenerate it with \
              `cargo run -p fmu-build -- descriptions` and review the diff",
-            path.display()
-        );
+                path.display()
+            );
+        }
     }
 }
 
@@ -53,6 +63,11 @@ fn guid_is_stable_and_changes_with_the_interface() {
         ..*interface
     };
     assert_ne!(guid(interface), guid(&changed));
+    // The FMI 3.0 instantiation token likewise, and it is not the 2.0 GUID.
+    let token = fmi3::instantiation_token(interface);
+    assert!(fmi3::model_description(interface).contains(&format!("instantiationToken=\"{token}\"")));
+    assert_ne!(token, fmi3::instantiation_token(&changed));
+    assert_ne!(token, guid(interface));
 }
 
 #[test]

@@ -181,18 +181,31 @@ fn build_all(requested_platforms: Option<&str>) -> Result<(), String> {
     Ok(())
 }
 
-/// Rewrite the checked-in model descriptions from the interface tables.
+/// Rewrite the checked-in model descriptions (FMI 2.0 in `modelDescription/`, FMI 3.0 in
+/// `modelDescription/fmi3/`) from the interface tables.
 fn write_descriptions() -> Result<(), String> {
-    let dir = workspace_root().join("modelDescription");
+    let root = workspace_root();
     for fmu in FMUS {
         fmu.interface.validate().map_err(|e| e.to_string())?;
-        let path = dir.join(format!("{}.xml", fmu.interface.model_identifier));
-        std::fs::write(&path, model_description(fmu.interface))
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-        println!(
-            "wrote modelDescription/{}.xml",
-            fmu.interface.model_identifier
-        );
+        let id = fmu.interface.model_identifier;
+        let versions = [
+            (
+                format!("modelDescription/{id}.xml"),
+                model_description(fmu.interface),
+            ),
+            (
+                format!("modelDescription/fmi3/{id}.xml"),
+                antisway::fmi3::model_description(fmu.interface),
+            ),
+        ];
+        for (relative, text) in versions {
+            let path = root.join(&relative);
+            std::fs::create_dir_all(path.parent().expect("a file in a folder"))
+                .map_err(|e| format!("cannot create the folder of {}: {e}", path.display()))?;
+            std::fs::write(&path, text)
+                .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+            println!("wrote {relative}");
+        }
     }
     Ok(())
 }
@@ -204,7 +217,8 @@ const USAGE: &str = "usage: fmu-build [build] [--platforms P1,P2]
                 platform this machine can build (linux64, win64), or for --platforms
   merge         one FMU with the binaries of all inputs (builds of the same model
                 description made on other machines, e.g. darwin64 on a Mac)
-  descriptions  rewrite modelDescription/*.xml from the interface tables";
+  descriptions  rewrite modelDescription/*.xml (FMI 2.0) and modelDescription/fmi3/*.xml
+                (FMI 3.0) from the interface tables";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -1,4 +1,6 @@
-//! The modelDescription.xml of an FMU, generated from its [`Interface`], and its GUID.
+//! The FMI 2.0 modelDescription.xml of an FMU, generated from its [`Interface`], and its
+//! GUID; and the parts that the FMI 3.0 description (`crate::fmi3::model_description`)
+//! writes the same way (units, log categories, default experiment, attribute names).
 //!
 //! The GUID is a hash of the description written without it, so it changes when, and
 //! only when, the interface changes.
@@ -20,7 +22,13 @@ pub fn model_description(interface: &Interface) -> String {
 /// The GUID of `interface`: `{8-4-4-4-12}` hex digits of a 128-bit hash of its
 /// description.
 pub fn guid(interface: &Interface) -> String {
-    let h = fnv1a_128(write_description(interface, "").as_bytes());
+    hash_token(&write_description(interface, ""))
+}
+
+/// `{8-4-4-4-12}` hex digits of the 128-bit FNV-1a hash of `text`: the GUID (FMI 2.0) or
+/// instantiation token (FMI 3.0) of a description written without it.
+pub(crate) fn hash_token(text: &str) -> String {
+    let h = fnv1a_128(text.as_bytes());
     let hex = format!("{h:032x}");
     format!(
         "{{{}-{}-{}-{}-{}}}",
@@ -32,7 +40,7 @@ pub fn guid(interface: &Interface) -> String {
     )
 }
 
-fn flag(key: &'static str, value: bool) -> (&'static str, String) {
+pub(crate) fn flag(key: &'static str, value: bool) -> (&'static str, String) {
     (key, value.to_string())
 }
 
@@ -50,7 +58,7 @@ fn write_description(interface: &Interface, guid: &str) -> String {
         co_simulation(w, interface);
         unit_definitions(w, interface);
         type_definitions(w, interface);
-        log_categories(w);
+        log_categories(w, "fmi2");
         default_experiment(w, interface);
         model_variables(w, interface);
         model_structure(w, interface);
@@ -90,7 +98,7 @@ fn used_units(interface: &Interface) -> Vec<Unit> {
     units
 }
 
-fn unit_definitions(w: &mut Xml, interface: &Interface) {
+pub(crate) fn unit_definitions(w: &mut Xml, interface: &Interface) {
     let units = used_units(interface);
     if units.is_empty() {
         return;
@@ -134,19 +142,22 @@ fn type_definitions(w: &mut Xml, interface: &Interface) {
     });
 }
 
-fn log_categories(w: &mut Xml) {
+/// The `<LogCategories>`, their descriptions naming the functions of `api` ("fmi2" or
+/// "fmi3").
+pub(crate) fn log_categories(w: &mut Xml, api: &str) {
     element(w, "LogCategories", &[], |w| {
         for c in LOG_CATEGORIES {
+            let description = c.description.replace("fmi2", api);
             empty(
                 w,
                 "Category",
-                &[attr("name", c.name), attr("description", c.description)],
+                &[attr("name", c.name), attr("description", description)],
             );
         }
     });
 }
 
-fn default_experiment(w: &mut Xml, interface: &Interface) {
+pub(crate) fn default_experiment(w: &mut Xml, interface: &Interface) {
     let e = interface.default_experiment;
     let attributes = [
         attr("startTime", e.start_time),
@@ -156,7 +167,7 @@ fn default_experiment(w: &mut Xml, interface: &Interface) {
     empty(w, "DefaultExperiment", &attributes);
 }
 
-fn causality_name(c: Causality) -> &'static str {
+pub(crate) fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -165,7 +176,7 @@ fn causality_name(c: Causality) -> &'static str {
     }
 }
 
-fn variability_name(v: Variability) -> &'static str {
+pub(crate) fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Discrete => "discrete",
@@ -175,7 +186,7 @@ fn variability_name(v: Variability) -> &'static str {
 
 /// The `initial` attribute: exact for parameters, calculated for computed values, and
 /// none for inputs (the standard does not allow one).
-fn initial_name(c: Causality) -> Option<&'static str> {
+pub(crate) fn initial_name(c: Causality) -> Option<&'static str> {
     match c {
         Causality::Parameter => Some("exact"),
         Causality::CalculatedParameter | Causality::Output => Some("calculated"),
@@ -208,7 +219,7 @@ fn scalar_variable(w: &mut Xml, v: &Variable) {
     });
 }
 
-fn push_opt(
+pub(crate) fn push_opt(
     attributes: &mut Vec<(&'static str, String)>,
     key: &'static str,
     value: Option<impl ToString>,

@@ -1,0 +1,146 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{22236389-278f-5270-4fe7-00e25087ed76}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
+  <UnitDefinitions>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232" offset="0"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <EnumerationType name="DriveMode">
+      <Item name="position" value="1" description="PD position loop per axis, f = K_p (r - x) - K_d v, following x_ref and y_ref; saturated at f_max"/>
+      <Item name="force" value="2" description="The inputs f_x and f_y are the drive forces; saturated at f_max"/>
+      <Item name="kinematic" value="3" description="Ideal drive: the carts follow the accelerations a_x and a_y exactly; only the pendulum is integrated"/>
+    </EnumerationType>
+    <EnumerationType name="Solver">
+      <Item name="RK4" value="1" description="Classic Runge-Kutta 4 with fixed internal step h_int, the last sub-step landing on the communication point"/>
+      <Item name="DormandPrince" value="2" description="Adaptive Dormand-Prince 5(4) with error control by rtol and atol"/>
+    </EnumerationType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusDiscard" description="Steps that could not be completed (fmi3Discard)"/>
+    <Category name="logStatusError" description="Errors: refused values, illegal call sequences, failed checks"/>
+    <Category name="logStatusFatal" description="Fatal errors: an internal failure of the FMU"/>
+    <Category name="logCalls" description="Debug trace of every fmi3 function call"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
+  <ModelVariables>
+    <Float64 name="time" valueReference="45" description="Simulation time" causality="independent" variability="continuous"/>
+    <Enumeration name="mode" valueReference="0" description="Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)" causality="parameter" variability="fixed" initial="exact" declaredType="DriveMode" start="1"/>
+    <Float64 name="M_x" valueReference="1" description="Mass moving along x (girder), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="10000"/>
+    <Float64 name="M_y" valueReference="2" description="Mass moving along y (trolley), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="2000"/>
+    <Float64 name="m" valueReference="3" description="Payload mass, a point mass (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="7000"/>
+    <Float64 name="l" valueReference="4" description="Initial rope length, rigid and massless, in [l_min, l_max]; hoisting (l_dot) changes it" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="2.5"/>
+    <Float64 name="g" valueReference="5" description="Gravitational acceleration (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
+    <Float64 name="K_p_x" valueReference="6" description="Position gain of the x drive (&gt;= 0); default (M_x + m) w_c^2 with w_c = 5 sqrt(g/l)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" start="1667700"/>
+    <Float64 name="K_d_x" valueReference="7" description="Velocity gain of the x drive (&gt;= 0); default 2 0.7 (M_x + m) w_c" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="235728.157"/>
+    <Float64 name="K_p_y" valueReference="8" description="Position gain of the y drive (&gt;= 0); default (M_y + m) w_c^2 with w_c = 5 sqrt(g/l)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" start="882900"/>
+    <Float64 name="K_d_y" valueReference="9" description="Velocity gain of the y drive (&gt;= 0); default 2 0.7 (M_y + m) w_c" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="124797.2596"/>
+    <Float64 name="f_max" valueReference="10" description="Limit on the magnitude of each axis&apos; drive force in position and force mode; 0 means no limit" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="0"/>
+    <Float64 name="x_0" valueReference="11" description="Initial girder position (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="y_0" valueReference="12" description="Initial trolley position (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="theta_x_0" valueReference="13" description="Initial rope angle in the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    <Float64 name="theta_y_0" valueReference="14" description="Initial rope angle out of the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    <Enumeration name="solver" valueReference="15" description="Integrator: RK4 (fixed step h_int) or DormandPrince (adaptive, rtol and atol)" causality="parameter" variability="fixed" initial="exact" declaredType="Solver" start="2"/>
+    <Float64 name="h_int" valueReference="16" description="Internal step of RK4 (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
+    <Float64 name="rtol" valueReference="17" description="Relative tolerance of DormandPrince (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.00000001"/>
+    <Float64 name="atol" valueReference="18" description="Absolute tolerance of DormandPrince, in the SI unit of each state (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.0000000001"/>
+    <Float64 name="x_ref" valueReference="19" description="Girder position reference (position mode)" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="y_ref" valueReference="20" description="Trolley position reference (position mode)" causality="input" variability="continuous" unit="m" start="0"/>
+    <Float64 name="f_x" valueReference="21" description="Girder drive force (force mode)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="f_y" valueReference="22" description="Trolley drive force (force mode)" causality="input" variability="continuous" unit="N" start="0"/>
+    <Float64 name="a_x" valueReference="23" description="Girder acceleration (kinematic mode)" causality="input" variability="continuous" unit="m/s2" start="0"/>
+    <Float64 name="a_y" valueReference="24" description="Trolley acceleration (kinematic mode)" causality="input" variability="continuous" unit="m/s2" start="0"/>
+    <Float64 name="x" valueReference="25" description="Girder position" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y" valueReference="26" description="Trolley position" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="v_x" valueReference="27" description="Girder velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="v_y" valueReference="28" description="Trolley velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
+    <Float64 name="theta_x" valueReference="29" description="Rope angle in the x-z plane" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="theta_y" valueReference="30" description="Rope angle out of the x-z plane" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
+    <Float64 name="omega_x" valueReference="31" description="Rate of the rope angle theta_x" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
+    <Float64 name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y), below the suspension point" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="F_x" valueReference="36" description="Drive force on the girder: after saturation (position, force mode) or the force that realises a_x (kinematic mode)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="F_y" valueReference="37" description="Drive force on the trolley: after saturation (position, force mode) or the force that realises a_y (kinematic mode)" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="E" valueReference="38" description="Total mechanical energy T + V, zero potential at the suspension height; the winch adds -T_rope l_dot to dE/dt" causality="output" variability="continuous" initial="calculated" unit="J"/>
+    <Float64 name="l_dot" valueReference="39" description="Rope speed, positive while the rope pays out (lengthens); the rope length is l plus its integral, within [l_min, l_max]" causality="input" variability="continuous" unit="m/s" start="0"/>
+    <Float64 name="l_min" valueReference="40" description="Shortest rope hoisting may reach (&gt; 0, &lt;= l); a step that would go below it is refused" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.5"/>
+    <Float64 name="l_max" valueReference="41" description="Longest rope hoisting may reach (&gt;= l); a step that would go beyond it is refused" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="20"/>
+    <Float64 name="l_rope" valueReference="42" description="Current rope length" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="f_pendulum" valueReference="43" description="Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" unit="Hz"/>
+    <Float64 name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest, m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated" unit="N"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="25" dependencies=""/>
+    <Output valueReference="26" dependencies=""/>
+    <Output valueReference="27" dependencies=""/>
+    <Output valueReference="28" dependencies=""/>
+    <Output valueReference="29" dependencies=""/>
+    <Output valueReference="30" dependencies=""/>
+    <Output valueReference="31" dependencies=""/>
+    <Output valueReference="32" dependencies=""/>
+    <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies="19 21 23 24 39"/>
+    <Output valueReference="37" dependencies="20 22 23 24 39"/>
+    <Output valueReference="38" dependencies="39"/>
+    <Output valueReference="42" dependencies=""/>
+    <Output valueReference="43" dependencies=""/>
+    <Output valueReference="44" dependencies="19 20 21 22 23 24 39"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="42"/>
+    <InitialUnknown valueReference="43"/>
+    <InitialUnknown valueReference="44"/>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,200 @@
+//! The FMI 3.0 modelDescription.xml of an FMU, generated from the same [`Interface`] as
+//! the FMI 2.0 one, and its instantiation token.
+//!
+//! What the two versions write alike (units, log categories, the default experiment,
+//! causality, variability and initial) comes from [`crate::fmi2::model_description`].
+//! FMI 3.0 differs in: the independent variable `time` (declared first, with the value
+//! reference after the table's); the instantiation token in place of the GUID (a hash of this
+//! description, as the GUID is of the 2.0 one); typed variable elements (`Float64`,
+//! `Int32`, `Boolean`, `Enumeration`, whose values are Int64 in the API);
+//! `EnumerationType` declarations; `ModelStructure` entries that name value references;
+//! and the co-simulation capabilities: no event mode, no intermediate update, no early
+//! return, no input derivatives.
+
+use crate::fmi2::model_description::{
+    causality_name, default_experiment, flag, hash_token, initial_name, log_categories, push_opt,
+    unit_definitions, variability_name, GENERATION_TOOL,
+};
+use crate::fmi2::{Causality, Interface, Kind, Variable};
+use crate::xml::{attr, document, element, empty, Xml};
+
+/// The complete FMI 3.0 modelDescription.xml of `interface`.
+pub fn model_description(interface: &Interface) -> String {
+    write_description(interface, &instantiation_token(interface))
+}
+
+/// The instantiation token of `interface`: `{8-4-4-4-12}` hex digits of a 128-bit hash
+/// of its FMI 3.0 description written without it.
+pub fn instantiation_token(interface: &Interface) -> String {
+    hash_token(&write_description(interface, ""))
+}
+
+fn write_description(interface: &Interface, token: &str) -> String {
+    let root = [
+        attr("fmiVersion", "3.0"),
+        attr("modelName", interface.model_identifier),
+        attr("instantiationToken", token),
+        attr("description", interface.description),
+        attr("generationTool", GENERATION_TOOL),
+        attr("variableNamingConvention", "flat"),
+    ];
+    document("fmiModelDescription", &root, |w| {
+        co_simulation(w, interface);
+        unit_definitions(w, interface);
+        type_definitions(w, interface);
+        log_categories(w, "fmi3");
+        default_experiment(w, interface);
+        model_variables(w, interface);
+        model_structure(w, interface);
+    })
+}
+
+fn co_simulation(w: &mut Xml, interface: &Interface) {
+    empty(
+        w,
+        "CoSimulation",
+        &[
+            attr("modelIdentifier", interface.model_identifier),
+            flag("needsExecutionTool", false),
+            flag("canBeInstantiatedOnlyOncePerProcess", false),
+            flag("canGetAndSetFMUState", true),
+            flag("canSerializeFMUState", true),
+            flag("providesDirectionalDerivatives", false),
+            flag("providesAdjointDerivatives", false),
+            flag("canHandleVariableCommunicationStepSize", true),
+            attr("maxOutputDerivativeOrder", 0),
+            flag("providesIntermediateUpdate", false),
+            flag("mightReturnEarlyFromDoStep", false),
+            flag("canReturnEarlyAfterIntermediateUpdate", false),
+            flag("hasEventMode", false),
+        ],
+    );
+}
+
+fn type_definitions(w: &mut Xml, interface: &Interface) {
+    if interface.enumerations.is_empty() {
+        return;
+    }
+    element(w, "TypeDefinitions", &[], |w| {
+        for e in interface.enumerations {
+            element(w, "EnumerationType", &[attr("name", e.name)], |w| {
+                for (k, item) in e.items.iter().enumerate() {
+                    let attributes = [
+                        attr("name", item.name),
+                        attr("value", k + 1),
+                        attr("description", item.description),
+                    ];
+                    empty(w, "Item", &attributes);
+                }
+            });
+        }
+    });
+}
+
+/// The value reference of the independent variable `time`, which FMI 3.0 requires: the one
+/// after the interface table's (whose value references are 0 .. n-1, as in FMI 2.0).
+pub fn time_value_reference(interface: &Interface) -> u32 {
+    u32::try_from(interface.variables.len()).expect("fewer than 2^32 variables")
+}
+
+fn model_variables(w: &mut Xml, interface: &Interface) {
+    element(w, "ModelVariables", &[], |w| {
+        let time = [
+            attr("name", "time"),
+            attr("valueReference", time_value_reference(interface)),
+            attr("description", "Simulation time"),
+            attr("causality", "independent"),
+            attr("variability", "continuous"),
+        ];
+        empty(w, "Float64", &time);
+        for v in interface.variables {
+            variable(w, v);
+        }
+    });
+}
+
+fn variable(w: &mut Xml, v: &Variable) {
+    let mut a = vec![
+        attr("name", v.name),
+        attr("valueReference", v.vr),
+        attr("description", v.description),
+        attr("causality", causality_name(v.causality)),
+        attr("variability", variability_name(v.variability)),
+    ];
+    if let Some(initial) = initial_name(v.causality) {
+        a.push(attr("initial", initial));
+    }
+    let element_name = match v.kind {
+        Kind::Real {
+            start,
+            unit,
+            display_unit,
+            min,
+            max,
+        } => {
+            push_opt(&mut a, "unit", unit.map(|u| u.name));
+            push_opt(&mut a, "displayUnit", display_unit);
+            push_opt(&mut a, "min", min);
+            push_opt(&mut a, "max", max);
+            push_opt(&mut a, "start", start);
+            "Float64"
+        }
+        Kind::Integer { start, min, max } => {
+            push_opt(&mut a, "min", min);
+            push_opt(&mut a, "max", max);
+            push_opt(&mut a, "start", start);
+            "Int32"
+        }
+        Kind::Boolean { start } => {
+            push_opt(&mut a, "start", start);
+            "Boolean"
+        }
+        Kind::Enumeration {
+            declared_type,
+            start,
+        } => {
+            a.push(attr("declaredType", declared_type.name));
+            push_opt(&mut a, "start", start);
+            "Enumeration"
+        }
+    };
+    empty(w, element_name, &a);
+}
+
+/// The value reference of the variable called `name`.
+fn value_reference(interface: &Interface, name: &str) -> u32 {
+    interface
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .map(|v| v.vr)
+        .expect("Interface::validate checks that dependencies name variables")
+}
+
+fn model_structure(w: &mut Xml, interface: &Interface) {
+    element(w, "ModelStructure", &[], |w| {
+        for v in interface
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output)
+        {
+            let deps: Vec<String> = v
+                .depends_on
+                .iter()
+                .map(|d| value_reference(interface, d).to_string())
+                .collect();
+            let attributes = [
+                attr("valueReference", v.vr),
+                attr("dependencies", deps.join(" ")),
+            ];
+            empty(w, "Output", &attributes);
+        }
+        for v in interface
+            .variables
+            .iter()
+            .filter(|v| initial_name(v.causality) == Some("calculated"))
+        {
+            empty(w, "InitialUnknown", &[attr("valueReference", v.vr)]);
+        }
+    });
+}
