@@ -11,7 +11,7 @@
 //! (glibc's here), and then a work-precision table of both solvers on the Rust crane model.
 
 use antisway::crane::{Crane, CraneParams, DriveInputs, DriveMode, InputValues, Solver};
-use antisway::fmi2::{Model, ValueReference, Values};
+use antisway::fmi::{Model, ValueReference, Values};
 use antisway::fmus::overhead_crane::{vr, OverheadCrane};
 use criterion::{criterion_group, Criterion};
 use fmi::fmi2::import::Fmi2Import;

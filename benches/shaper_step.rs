@@ -7,7 +7,7 @@
 // Inputs and reference values here may use the platform's libm (clippy.toml).
 #![allow(clippy::disallowed_methods)]
 
-use antisway::fmi2::{Model, Values};
+use antisway::fmi::{Model, Values};
 use antisway::fmus::input_shaper::{vr, InputShaper};
 use criterion::{criterion_group, Criterion};
 use fmi::fmi2::import::Fmi2Import;

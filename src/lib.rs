@@ -5,6 +5,7 @@
 //! layer and [`fmus`] holds one thin adapter per FMU that maps a model onto it.
 
 pub mod crane;
+pub mod fmi;
 pub mod fmi2;
 pub mod fmi3;
 pub mod fmus;

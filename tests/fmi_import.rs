@@ -3,7 +3,7 @@
 // Inputs and reference values here may use the platform's libm (clippy.toml).
 #![allow(clippy::disallowed_methods)]
 
-use antisway::fmi2::Model;
+use antisway::fmi::Model;
 use antisway::fmus::input_shaper::{vr, InputShaper};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};

@@ -1,7 +1,8 @@
 //! The checked-in model descriptions are the ones the interface tables generate, and the
 //! tables are consistent.
 
-use antisway::fmi2::{guid, model_description, Interface, Model, Values};
+use antisway::fmi::{Interface, Model, Values};
+use antisway::fmi2::{guid, model_description};
 use antisway::fmi3;
 use antisway::fmus::input_shaper::InputShaper;
 use antisway::fmus::motion_profile::MotionProfile;
@@ -59,7 +60,7 @@ fn guid_is_stable_and_changes_with_the_interface() {
     variables[1].description = "changed";
     let changed = Interface {
         variables: Box::leak(variables.into_boxed_slice()),
-        guid: Default::default(),
+        tokens: Default::default(),
         ..*interface
     };
     assert_ne!(guid(interface), guid(&changed));

@@ -11,7 +11,7 @@
 //! Whether the linux64 numbers are right is the business of the other tests (fmpy against
 //! closed forms and scipy); a few checks below make sure the record is not empty talk.
 
-use antisway::fmi2::{Causality, Interface, Kind, Model};
+use antisway::fmi::{Causality, Interface, Kind, Model};
 use antisway::fmus::input_shaper::{self, InputShaper};
 use antisway::fmus::motion_profile::{self, MotionProfile};
 use antisway::fmus::overhead_crane::{self, OverheadCrane};

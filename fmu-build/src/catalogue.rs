@@ -1,6 +1,6 @@
 //! The FMUs this workspace builds.
 
-use antisway::fmi2::{Interface, Model};
+use antisway::fmi::{Interface, Model};
 use antisway::fmus::input_shaper::InputShaper;
 use antisway::fmus::motion_profile::MotionProfile;
 use antisway::fmus::overhead_crane::OverheadCrane;

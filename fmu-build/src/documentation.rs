@@ -1,6 +1,6 @@
 //! The `documentation/index.html` of an FMU, generated from its interface.
 
-use antisway::fmi2::{Causality, Interface, Kind};
+use antisway::fmi::{Causality, Interface, Kind};
 
 fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
@@ -116,7 +116,7 @@ pub fn html(interface: &Interface, binaries: &[String]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use antisway::fmi2::Model;
+    use antisway::fmi::Model;
     use antisway::fmus::motion_profile::MotionProfile;
 
     #[test]

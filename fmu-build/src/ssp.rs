@@ -35,9 +35,9 @@
 
 use crate::archive;
 use crate::catalogue::Fmu;
-use antisway::fmi2::interface::BaseType;
+use antisway::fmi::interface::BaseType;
+use antisway::fmi::{Causality, Interface, Kind, Unit, Variable};
 use antisway::fmi2::model_description::GENERATION_TOOL;
-use antisway::fmi2::{Causality, Interface, Kind, Unit, Variable};
 use antisway::xml::{attr, document, element, empty, Xml};
 use std::path::{Path, PathBuf};
 
@@ -298,7 +298,7 @@ fn connector_type(w: &mut Xml, v: &Variable) {
     match (v.kind.base_type(), v.kind) {
         (_, Kind::Real { unit: Some(u), .. }) => empty(w, "ssc:Real", &[attr("unit", u.name)]),
         (BaseType::Real, _) => empty(w, "ssc:Real", &[]),
-        (BaseType::Integer, _) => empty(w, "ssc:Integer", &[]),
+        (BaseType::Integer | BaseType::Enumeration, _) => empty(w, "ssc:Integer", &[]),
         (BaseType::Boolean, _) => empty(w, "ssc:Boolean", &[]),
     }
 }

@@ -3,9 +3,9 @@
 //! (corpus/calls/). Run from fuzz/ with `cargo run --release --example seeds`; the
 //! output is checked in, so this is needed only when the state format changes.
 
+use antisway::fmi::{Model, ValueReference};
 use antisway::fmi2::ffi;
 use antisway::fmi2::sys::*;
-use antisway::fmi2::{Model, ValueReference};
 use antisway::fmus::input_shaper::{vr as shaper, InputShaper};
 use antisway::fmus::motion_profile::{vr as profile, MotionProfile};
 use antisway::fmus::overhead_crane::{vr as crane, OverheadCrane};

@@ -13,10 +13,11 @@
 //! the FMU state functions on valid arguments.
 #![no_main]
 
+use antisway::fmi::interface::BaseType;
+use antisway::fmi::{Model, ValueReference};
 use antisway::fmi2::ffi;
-use antisway::fmi2::interface::BaseType;
 use antisway::fmi2::sys::*;
-use antisway::fmi2::{Function, Model, ValueReference};
+use antisway::fmi2::Function;
 use antisway::fmus::input_shaper::InputShaper;
 use antisway::fmus::motion_profile::MotionProfile;
 use antisway::fmus::overhead_crane::OverheadCrane;
@@ -152,12 +153,16 @@ impl<M: Model> Session<M> {
         }
     }
 
-    /// Whether every value reference exists and has base type `base`.
+    /// Whether every value reference exists and is read by the fmi2 functions of `base`
+    /// (fmi2GetInteger and fmi2SetInteger also take Enumerations).
     fn all_valid(vrs: &[ValueReference], base: BaseType) -> bool {
         vrs.iter().all(|&vr| {
             M::INTERFACE
                 .variable(vr)
-                .is_some_and(|v| v.kind.base_type() == base)
+                .is_some_and(|v| match v.kind.base_type() {
+                    BaseType::Enumeration => base == BaseType::Integer,
+                    own => own == base,
+                })
         })
     }
 
@@ -333,7 +338,7 @@ impl<M: Model> Session<M> {
                     let mut v = vec![0.0; n];
                     ffi::get_real::<M>(c, vr, n, ptr_mut(&mut v, value_null))
                 }
-                BaseType::Integer => {
+                BaseType::Integer | BaseType::Enumeration => {
                     let mut v = vec![0; n];
                     ffi::get_integer::<M>(c, vr, n, ptr_mut(&mut v, value_null))
                 }
@@ -366,7 +371,7 @@ impl<M: Model> Session<M> {
                     let v: Vec<f64> = (0..n).map(|_| input.f64()).collect();
                     ffi::set_real::<M>(c, vr, n, ptr(&v, value_null))
                 }
-                BaseType::Integer => {
+                BaseType::Integer | BaseType::Enumeration => {
                     let v: Vec<i32> = (0..n).map(|_| input.i32()).collect();
                     ffi::set_integer::<M>(c, vr, n, ptr(&v, value_null))
                 }

@@ -11,10 +11,10 @@
 //! reset and run afterwards, whatever happened.
 #![no_main]
 
+use antisway::fmi::interface::BaseType;
+use antisway::fmi::Model;
 use antisway::fmi2::ffi;
-use antisway::fmi2::interface::BaseType;
 use antisway::fmi2::sys::*;
-use antisway::fmi2::Model;
 use antisway::fmus::overhead_crane::OverheadCrane;
 use antisway::fmus::{input_shaper::InputShaper, motion_profile::MotionProfile};
 use antisway_fuzz::{checked, envelope_guid, expect, messages, model_guid, reseal, vrs_of, Fmu};
@@ -137,9 +137,9 @@ fn run_on<M: Model>(c: fmi2Component) {
 
 /// fmi2GetReal, fmi2GetInteger and fmi2GetBoolean of all variables of each type.
 fn read_all<M: Model>(c: fmi2Component) {
-    let reals = vrs_of::<M>(BaseType::Real);
-    let integers = vrs_of::<M>(BaseType::Integer);
-    let booleans = vrs_of::<M>(BaseType::Boolean);
+    let reals = vrs_of::<M>(&[BaseType::Real]);
+    let integers = vrs_of::<M>(&[BaseType::Integer, BaseType::Enumeration]);
+    let booleans = vrs_of::<M>(&[BaseType::Boolean]);
     let mut r = vec![0.0; reals.len()];
     let mut i = vec![0; integers.len()];
     let mut b = vec![0; booleans.len()];

@@ -5,10 +5,11 @@
 // The FMI constants keep their C names (fmi2Status_fmi2OK), also in patterns.
 #![allow(non_upper_case_globals)]
 
+use antisway::fmi::interface::BaseType;
+use antisway::fmi::{Model, ValueReference};
 use antisway::fmi2::ffi;
-use antisway::fmi2::interface::BaseType;
+use antisway::fmi2::guid;
 use antisway::fmi2::sys::*;
-use antisway::fmi2::{guid, Model, ValueReference};
 use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::marker::PhantomData;
@@ -154,17 +155,17 @@ pub fn expect(call: &str, s: fmi2Status, expected: fmi2Status) {
     );
 }
 
-/// The value references of `M` whose variables have base type `base`.
-pub fn vrs_of<M: Model>(base: BaseType) -> Vec<ValueReference> {
+/// The value references of `M` whose variables have one of the types `bases`.
+pub fn vrs_of<M: Model>(bases: &[BaseType]) -> Vec<ValueReference> {
     M::INTERFACE
         .variables
         .iter()
-        .filter(|v| v.kind.base_type() == base)
+        .filter(|v| bases.contains(&v.kind.base_type()))
         .map(|v| v.vr)
         .collect()
 }
 
-/// 64-bit FNV-1a, the checksum of the serialized-state envelope (src/fmi2/hash.rs).
+/// 64-bit FNV-1a, the checksum of the serialized-state envelope (src/fmi/hash.rs).
 pub fn fnv1a_64(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
         (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)

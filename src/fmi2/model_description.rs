@@ -5,10 +5,10 @@
 //! The GUID is a hash of the description written without it, so it changes when, and
 //! only when, the interface changes.
 
-use super::hash::fnv1a_128;
-use super::interface::{Causality, Interface, Kind, Variability, Variable};
-use super::logging::LOG_CATEGORIES;
-use super::units::Unit;
+use crate::fmi::fnv1a_128;
+use crate::fmi::logging::LOG_CATEGORIES;
+use crate::fmi::Unit;
+use crate::fmi::{Causality, Interface, Kind, Variability, Variable};
 use crate::xml::{attr, document, element, empty, Xml};
 
 /// The tool name written into `generationTool`.

@@ -11,11 +11,11 @@
 //! and the co-simulation capabilities: no event mode, no intermediate update, no early
 //! return, no input derivatives.
 
+use crate::fmi::{Causality, Interface, Kind, Variable};
 use crate::fmi2::model_description::{
     causality_name, default_experiment, flag, hash_token, initial_name, log_categories, push_opt,
     unit_definitions, variability_name, GENERATION_TOOL,
 };
-use crate::fmi2::{Causality, Interface, Kind, Variable};
 use crate::xml::{attr, document, element, empty, Xml};
 
 /// The complete FMI 3.0 modelDescription.xml of `interface`.

@@ -1,8 +1,8 @@
 //! The InputShaper FMU: a causal input-shaping filter for the x and y axes.
 
-use crate::fmi2::{
-    DefaultExperiment, EnumerationItem, EnumerationType, GuidCache, Interface, Model, ModelError,
-    SnapshotError, StateReader, StateWriter, Unit, Values, Variable,
+use crate::fmi::{
+    DefaultExperiment, EnumerationItem, EnumerationType, Interface, Model, ModelError,
+    SnapshotError, StateReader, StateWriter, TokenCache, Unit, Values, Variable,
 };
 use crate::instant;
 use crate::shaping::history::Piece;
@@ -16,7 +16,7 @@ use std::f64::consts::PI;
 
 /// Value references of the InputShaper FMU (their positions in [`VARIABLES`]).
 pub mod vr {
-    use crate::fmi2::ValueReference;
+    use crate::fmi::ValueReference;
     /// `shaper`: the design (Enumeration ShaperDesign).
     pub const SHAPER: ValueReference = 0;
     /// `f_n`: design frequency in Hz.
@@ -153,7 +153,7 @@ static INTERFACE: Interface = Interface {
         step_size: 0.01,
     },
     can_interpolate_inputs: true,
-    guid: GuidCache::new(),
+    tokens: TokenCache::new(),
 };
 
 /// The figures that tell the user what was designed.

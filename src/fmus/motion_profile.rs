@@ -2,15 +2,15 @@
 //! profile per axis ([`crate::profile`]), evaluated in closed form at each communication
 //! point.
 
-use crate::fmi2::{
-    DefaultExperiment, GuidCache, Interface, Model, ModelError, SnapshotError, StateReader,
-    StateWriter, Unit, Values, Variable,
+use crate::fmi::{
+    DefaultExperiment, Interface, Model, ModelError, SnapshotError, StateReader, StateWriter,
+    TokenCache, Unit, Values, Variable,
 };
 use crate::profile::{Profile, ProfileParams};
 
 /// Value references of the MotionProfile FMU (their positions in [`VARIABLES`]).
 pub mod vr {
-    use crate::fmi2::ValueReference;
+    use crate::fmi::ValueReference;
     /// `X`: target displacement of the x axis.
     pub const X: ValueReference = 0;
     /// `Y`: target displacement of the y axis.
@@ -80,7 +80,7 @@ static INTERFACE: Interface = Interface {
         step_size: 0.01,
     },
     can_interpolate_inputs: false,
-    guid: GuidCache::new(),
+    tokens: TokenCache::new(),
 };
 
 /// The MotionProfile model: the profile and the time of the current communication point.
@@ -150,7 +150,7 @@ impl Model for MotionProfile {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::{Severity, ValueReference};
+    use crate::fmi::{Severity, ValueReference};
 
     fn start() -> Values {
         Values::start(&INTERFACE)

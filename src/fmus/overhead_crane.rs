@@ -2,16 +2,16 @@
 //! drive control, integrated inside each communication step.
 
 use crate::crane::{Crane, CraneError, CraneParams, DriveInputs, DriveMode, InputValues, Solver};
-use crate::fmi2::{
-    DefaultExperiment, EnumerationItem, EnumerationType, GuidCache, Interface, Model, ModelError,
-    SnapshotError, StateReader, StateWriter, Unit, ValueReference, Values, Variable,
+use crate::fmi::{
+    DefaultExperiment, EnumerationItem, EnumerationType, Interface, Model, ModelError,
+    SnapshotError, StateReader, StateWriter, TokenCache, Unit, ValueReference, Values, Variable,
 };
 use crate::validation::RangeError;
 use std::f64::consts::FRAC_PI_2;
 
 /// Value references of the OverheadCrane FMU (their positions in [`VARIABLES`]).
 pub mod vr {
-    use crate::fmi2::ValueReference;
+    use crate::fmi::ValueReference;
     /// `mode`: how the carts are driven (Enumeration DriveMode).
     pub const MODE: ValueReference = 0;
     /// `M_x`: mass moving along x (girder), payload excluded.
@@ -266,7 +266,7 @@ static INTERFACE: Interface = Interface {
         step_size: 0.01,
     },
     can_interpolate_inputs: true,
-    guid: GuidCache::new(),
+    tokens: TokenCache::new(),
 };
 
 /// The OverheadCrane model: a [`Crane`] advanced over each communication step.
@@ -433,7 +433,7 @@ impl Model for OverheadCrane {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::{Kind, Severity, Value};
+    use crate::fmi::{Kind, Severity, Value};
 
     fn start() -> Values {
         Values::start(&INTERFACE)

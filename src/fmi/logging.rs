@@ -1,7 +1,8 @@
-//! Log categories and the bridge to the master's logger callback.
+//! Log categories, which of them are on, and the bridge to the master's logger callback
+//! (a [`Sink`] of the API layer: FMI 2.0 and 3.0 callbacks differ).
 
-use super::sys as fmi2;
-use std::ffi::{c_char, CString};
+use super::instance::Status;
+use std::ffi::{CStr, CString};
 
 /// A log category of the model description.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,50 +48,32 @@ pub const LOG_CATEGORIES: [LogCategory; 4] = [
     },
 ];
 
-/// The master's logger callback (`fmi2CallbackLogger` without its NULL case).
-pub type Callback = unsafe extern "C" fn(
-    fmi2::fmi2ComponentEnvironment,
-    fmi2::fmi2String,
-    fmi2::fmi2Status,
-    fmi2::fmi2String,
-    fmi2::fmi2String,
-    ...
-);
+/// The master's logger callback as an API layer calls it.
+pub trait Sink: std::fmt::Debug {
+    /// Hand `message`, logged under `category` with `status`, to the master.
+    fn emit(&self, status: Status, category: &CStr, message: &CStr);
+}
 
-/// The master's logger callback, with the instance name it is called with.
+/// The master's logger, and which categories it is called for.
 #[derive(Debug)]
 pub struct Logger {
-    callback: Callback,
-    environment: fmi2::fmi2ComponentEnvironment,
-    instance_name: CString,
+    sink: Box<dyn Sink>,
     enabled: [bool; LOG_CATEGORIES.len()],
 }
 
-/// Which categories the logger calls, and the status each category reports.
-const STATUS_OF_CATEGORY: [fmi2::fmi2Status; LOG_CATEGORIES.len()] = [
-    fmi2::fmi2Status_fmi2Discard,
-    fmi2::fmi2Status_fmi2Error,
-    fmi2::fmi2Status_fmi2Fatal,
-    fmi2::fmi2Status_fmi2OK,
-];
+/// The status each category reports.
+const STATUS_OF_CATEGORY: [Status; LOG_CATEGORIES.len()] =
+    [Status::Discard, Status::Error, Status::Fatal, Status::Ok];
 
-/// A category name passed to fmi2SetDebugLogging that is not declared.
+/// A category name passed to fmi2/fmi3SetDebugLogging that is not declared.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct UnknownCategory(pub String);
 
 impl Logger {
-    /// A logger that calls `callback` with `environment` and `instance_name`; debug
-    /// categories follow `logging_on`.
-    pub fn new(
-        callback: Callback,
-        environment: fmi2::fmi2ComponentEnvironment,
-        instance_name: &str,
-        logging_on: bool,
-    ) -> Self {
+    /// A logger that sends to `sink`; debug categories follow `logging_on`.
+    pub fn new(sink: Box<dyn Sink>, logging_on: bool) -> Self {
         let mut logger = Self {
-            callback,
-            environment,
-            instance_name: c_string(instance_name),
+            sink,
             enabled: [false; LOG_CATEGORIES.len()],
         };
         logger.reset(logging_on);
@@ -104,7 +87,7 @@ impl Logger {
         }
     }
 
-    /// fmi2SetDebugLogging: switch the named categories (all when `names` is empty).
+    /// fmi2/fmi3SetDebugLogging: switch the named categories (all when `names` is empty).
     pub fn set_categories(&mut self, on: bool, names: &[String]) -> Result<(), UnknownCategory> {
         if let Some(bad) = names
             .iter()
@@ -131,25 +114,15 @@ impl Logger {
             return;
         }
         let category_name = c_string(LOG_CATEGORIES[category].name);
-        let message = c_string(message);
-        // SAFETY: `callback` is the logger the master passed to fmi2Instantiate, which the
-        // standard requires to stay valid for the instance's lifetime. Every string is a
-        // NUL-terminated CString that outlives the call, and the message goes through a
-        // "%s" format so that a '%' in it is never read as a conversion.
-        unsafe {
-            (self.callback)(
-                self.environment,
-                self.instance_name.as_ptr(),
-                STATUS_OF_CATEGORY[category],
-                category_name.as_ptr(),
-                c"%s".as_ptr() as *const c_char,
-                message.as_ptr(),
-            );
-        }
+        self.sink.emit(
+            STATUS_OF_CATEGORY[category],
+            &category_name,
+            &c_string(message),
+        );
     }
 }
 
 /// A CString of `text`, with interior NUL bytes replaced so nothing is lost silently.
-fn c_string(text: &str) -> CString {
+pub fn c_string(text: &str) -> CString {
     CString::new(text.replace('\0', "\u{FFFD}")).unwrap_or_default()
 }

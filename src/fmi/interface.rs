@@ -73,23 +73,28 @@ pub enum Kind {
     },
 }
 
-/// The base type as seen through the C API.
+/// The type of a variable, as the API functions that access it are chosen: FMI 2.0 reads
+/// Integer and Enumeration through fmi2GetInteger, FMI 3.0 through fmi3GetInt32 and
+/// fmi3GetInt64.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BaseType {
-    /// fmi2Real.
+    /// Real (fmi2Real, fmi3Float64).
     Real,
-    /// fmi2Integer (also Enumeration).
+    /// Integer (fmi2Integer, fmi3Int32).
     Integer,
-    /// fmi2Boolean.
+    /// Enumeration (fmi2Integer, fmi3Int64).
+    Enumeration,
+    /// Boolean (fmi2Boolean, fmi3Boolean).
     Boolean,
 }
 
 impl Kind {
-    /// The C API type through which the variable is accessed.
+    /// The variable's type.
     pub const fn base_type(&self) -> BaseType {
         match self {
             Kind::Real { .. } => BaseType::Real,
-            Kind::Integer { .. } | Kind::Enumeration { .. } => BaseType::Integer,
+            Kind::Integer { .. } => BaseType::Integer,
+            Kind::Enumeration { .. } => BaseType::Enumeration,
             Kind::Boolean { .. } => BaseType::Boolean,
         }
     }
@@ -408,24 +413,56 @@ pub struct Interface {
     pub default_experiment: DefaultExperiment,
     /// Whether the FMU extrapolates inputs from fmi2SetRealInputDerivatives.
     pub can_interpolate_inputs: bool,
-    /// The GUID, computed from the description on first use (write
-    /// `GuidCache::new()`; [`Interface::guid`] reads it).
-    pub guid: GuidCache,
+    /// The FMI 2.0 GUID and the FMI 3.0 instantiation token, each computed from its model
+    /// description on first use (write `TokenCache::new()`).
+    pub tokens: TokenCache,
 }
 
-/// Where an interface keeps its GUID once computed: writing the model description for
-/// every fmi2Instantiate would cost a master that creates many instances. The bytes live
-/// in the static itself, not on the heap, so that unloading the library leaks nothing.
+/// Where an interface keeps its GUID (FMI 2.0) and instantiation token (FMI 3.0) once
+/// computed: writing the model description for every instantiation would cost a master
+/// that creates many instances. The bytes live in the static itself, not on the heap, so
+/// that unloading the library leaks nothing.
 #[derive(Debug, Default)]
-pub struct GuidCache(std::sync::OnceLock<[u8; GUID_LEN]>);
+pub struct TokenCache {
+    fmi2: std::sync::OnceLock<[u8; TOKEN_LEN]>,
+    fmi3: std::sync::OnceLock<[u8; TOKEN_LEN]>,
+}
 
-/// Length of a GUID `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
-const GUID_LEN: usize = 38;
+/// Length of a token `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+const TOKEN_LEN: usize = 38;
 
-impl GuidCache {
+/// Which version's token.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FmiVersion {
+    /// FMI 2.0: the GUID.
+    Fmi2,
+    /// FMI 3.0: the instantiation token.
+    Fmi3,
+}
+
+impl TokenCache {
     /// An empty cache.
     pub const fn new() -> Self {
-        Self(std::sync::OnceLock::new())
+        Self {
+            fmi2: std::sync::OnceLock::new(),
+            fmi3: std::sync::OnceLock::new(),
+        }
+    }
+
+    /// The token of `version`, from `compute` the first time (it must give a
+    /// `{8-4-4-4-12}` token, as the description writers do).
+    pub fn get(&self, version: FmiVersion, compute: impl FnOnce() -> String) -> &str {
+        let cell = match version {
+            FmiVersion::Fmi2 => &self.fmi2,
+            FmiVersion::Fmi3 => &self.fmi3,
+        };
+        let bytes = cell.get_or_init(|| {
+            let text = compute();
+            let mut bytes = [0; TOKEN_LEN];
+            bytes.copy_from_slice(&text.as_bytes()[..TOKEN_LEN]);
+            bytes
+        });
+        std::str::from_utf8(bytes).expect("a token is ASCII")
     }
 }
 
@@ -442,17 +479,6 @@ impl std::fmt::Display for InterfaceError {
 impl std::error::Error for InterfaceError {}
 
 impl Interface {
-    /// The GUID of the model description (computed once).
-    pub fn guid(&self) -> &str {
-        let bytes = self.guid.0.get_or_init(|| {
-            let text = super::model_description::guid(self);
-            let mut bytes = [0; GUID_LEN];
-            bytes.copy_from_slice(text.as_bytes());
-            bytes
-        });
-        std::str::from_utf8(bytes).expect("a GUID is ASCII")
-    }
-
     /// The variable with value reference `vr`, if any.
     pub fn variable(&self, vr: ValueReference) -> Option<&'static Variable> {
         self.variables.get(vr as usize)

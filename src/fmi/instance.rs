@@ -1,5 +1,7 @@
 //! One FMU instance: the state machine, value access, stepping and FMU state, in safe
-//! Rust. The C functions in [`super::ffi`] only translate pointers and call these.
+//! Rust, for both API versions. The C functions of `crate::fmi2::ffi` and
+//! `crate::fmi3::ffi` only translate pointers (with [`super::c_api`]) and call these,
+//! naming themselves so that every message says which function refused what.
 //!
 //! Every call returns a [`CallResult`]; [`Instance::finish`] is the one place that turns
 //! an error into a status, logs its message and moves the state machine.
@@ -8,11 +10,11 @@ use super::interface::{BaseType, Causality, Kind, ValueReference, Variable};
 use super::logging::{self, Logger};
 use super::model::{Model, ModelError, Severity};
 use super::snapshot::{self, SnapshotError, StateReader, StateWriter};
-use super::state_machine::{Function, State};
+use super::state_machine::{Mask, State};
 use super::values::{Value, Values};
 use crate::instant;
 
-/// The FMI status of a call (fmi2OK .. fmi2Fatal).
+/// The FMI status of a call (fmi2OK/fmi3OK .. fmi2Fatal/fmi3Fatal).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Status {
     /// fmi2OK
@@ -99,16 +101,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// Run `body` as the API function `function`: check the state machine first, then
-    /// turn the outcome into a status, log any message and move to the error state on
-    /// fmi2Error.
+    /// Run `body` as the API function `name`, legal in the states `allowed`: check the
+    /// state machine first, then turn the outcome into a status, log any message and move
+    /// to the error state on Error.
     pub fn call<T>(
         &mut self,
-        function: Function,
+        allowed: Mask,
         name: &str,
         body: impl FnOnce(&mut Self) -> CallResult<T>,
     ) -> (Status, Option<T>) {
-        if !function.allowed().contains(self.now.state) {
+        if !allowed.contains(self.now.state) {
             let message = format!(
                 "{name}: illegal call sequence: not allowed in state {}",
                 self.now.state.name()
@@ -144,30 +146,36 @@ impl<M: Model> Instance<M> {
         Status::Fatal
     }
 
-    /// fmi2SetDebugLogging.
-    pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> CallResult {
+    /// SetDebugLogging (the API function `name`).
+    pub fn set_debug_logging(&mut self, name: &str, on: bool, categories: &[String]) -> CallResult {
         self.logger.set_categories(on, categories).map_err(|bad| {
             let names: Vec<&str> = logging::LOG_CATEGORIES.iter().map(|c| c.name).collect();
             CallError::Error(format!(
-                "fmi2SetDebugLogging: unknown log category \"{}\"; the categories are {}",
+                "{name}: unknown log category \"{}\"; the categories are {}",
                 bad.0,
                 names.join(", ")
             ))
         })
     }
 
-    /// fmi2SetupExperiment.
-    pub fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {
+    /// The experiment's start and stop time (fmi2SetupExperiment, and the arguments of
+    /// fmi3EnterInitializationMode), from the API function `name`.
+    pub fn setup_experiment(
+        &mut self,
+        name: &str,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
         if !start_time.is_finite() {
             return Err(CallError::Error(format!(
-                "fmi2SetupExperiment: startTime = {start_time} must be finite"
+                "{name}: startTime = {start_time} must be finite"
             )));
         }
         if let Some(stop) =
             stop_time.filter(|s| s.partial_cmp(&start_time).is_none_or(|o| o.is_lt()))
         {
             return Err(CallError::Error(format!(
-                "fmi2SetupExperiment: stopTime = {stop} must not be before startTime = {start_time}"
+                "{name}: stopTime = {stop} must not be before startTime = {start_time}"
             )));
         }
         self.now.start_time = start_time;
@@ -219,7 +227,11 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    fn variable(name: &str, vr: ValueReference, base: BaseType) -> CallResult<&'static Variable> {
+    fn variable(
+        name: &str,
+        vr: ValueReference,
+        accepted: &[BaseType],
+    ) -> CallResult<&'static Variable> {
         let interface = M::INTERFACE;
         let v = interface.variable(vr).ok_or_else(|| {
             CallError::Error(format!(
@@ -228,26 +240,28 @@ impl<M: Model> Instance<M> {
                 interface.variables.len().saturating_sub(1)
             ))
         })?;
-        if v.kind.base_type() != base {
+        if !accepted.contains(&v.kind.base_type()) {
+            let wanted: Vec<String> = accepted.iter().map(|b| format!("{b:?}")).collect();
             return Err(CallError::Error(format!(
-                "{name}: value reference {vr} ({}) is of type {:?}, not {base:?}",
+                "{name}: value reference {vr} ({}) is of type {:?}, not {}",
                 v.name,
-                v.kind.base_type()
+                v.kind.base_type(),
+                wanted.join(" or ")
             )));
         }
         Ok(v)
     }
 
-    /// fmi2GetReal/Integer/Boolean: check `vrs` against `base`, bring the computed values
-    /// up to date, and return all values to read them from.
+    /// A Get function: check `vrs` against the `accepted` types, bring the computed
+    /// values up to date, and return all values to read them from.
     pub fn get(
         &mut self,
         name: &str,
-        base: BaseType,
+        accepted: &[BaseType],
         vrs: &[ValueReference],
     ) -> CallResult<&Values> {
         for &vr in vrs {
-            Self::variable(name, vr, base)?;
+            Self::variable(name, vr, accepted)?;
         }
         if !vrs.is_empty() && self.now.state != State::Error {
             self.refresh()?;
@@ -255,17 +269,17 @@ impl<M: Model> Instance<M> {
         Ok(&self.now.values)
     }
 
-    /// fmi2SetReal/Integer/Boolean: check every value (`value(k)` for `vrs[k]`) first,
-    /// then store them all, so that a refused value leaves every stored value as it was.
+    /// A Set function: check every value (`value(k)` for `vrs[k]`) first, then store them
+    /// all, so that a refused value leaves every stored value as it was.
     pub fn set(
         &mut self,
         name: &str,
-        base: BaseType,
+        accepted: &[BaseType],
         vrs: &[ValueReference],
         value: impl Fn(usize) -> Value,
     ) -> CallResult {
         for (k, &vr) in vrs.iter().enumerate() {
-            let v = Self::variable(name, vr, base)?;
+            let v = Self::variable(name, vr, accepted)?;
             self.check_settable(name, v)?;
             check_value::<M>(name, v, value(k))?;
         }
@@ -313,7 +327,7 @@ impl<M: Model> Instance<M> {
             )));
         }
         for ((&vr, &order), &slope) in vrs.iter().zip(orders).zip(slopes) {
-            let v = Self::variable(NAME, vr, BaseType::Real)?;
+            let v = Self::variable(NAME, vr, &[BaseType::Real])?;
             if v.causality != Causality::Input {
                 return Err(CallError::Error(format!(
                     "{NAME}: {} is not an input",
@@ -339,18 +353,17 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2DoStep from `t` over `h`.
-    pub fn do_step(&mut self, t: f64, h: f64) -> CallResult {
-        const NAME: &str = "fmi2DoStep";
+    /// DoStep (the API function `name`) from `t` over `h`.
+    pub fn do_step(&mut self, name: &str, t: f64, h: f64) -> CallResult {
         let now = self.now.time;
         if !t.is_finite() || !instant::same(t, now) {
             return Err(CallError::Error(format!(
-                "{NAME}: currentCommunicationPoint = {t} does not match the FMU's time {now}"
+                "{name}: currentCommunicationPoint = {t} does not match the FMU's time {now}"
             )));
         }
         if !(h > 0.0 && h.is_finite()) {
             return Err(CallError::Error(format!(
-                "{NAME}: communicationStepSize = {h} is not allowed: it must be finite and > 0"
+                "{name}: communicationStepSize = {h} is not allowed: it must be finite and > 0"
             )));
         }
         if let Some(stop) = self
@@ -359,13 +372,13 @@ impl<M: Model> Instance<M> {
             .filter(|&s| t + h > s && !instant::same(t + h, s))
         {
             return Err(CallError::Error(format!(
-                "{NAME}: the step to {} would pass the stop time {stop} set by fmi2SetupExperiment",
+                "{name}: the step to {} would pass the stop time {stop}",
                 t + h
             )));
         }
         let model =
             self.now.model.as_mut().ok_or_else(|| {
-                CallError::Error(format!("{NAME}: the model was not initialized"))
+                CallError::Error(format!("{name}: the model was not initialized"))
             })?;
         match model.do_step(&self.now.values, t, h) {
             Ok(()) => {
@@ -383,7 +396,8 @@ impl<M: Model> Instance<M> {
         }
     }
 
-    /// fmi2GetRealStatus(fmi2LastSuccessfulTime): the time reached by the last step.
+    /// The time reached by the last step (fmi2GetRealStatus(fmi2LastSuccessfulTime),
+    /// fmi3DoStep's lastSuccessfulTime, fmi3's `time`).
     pub fn last_successful_time(&self) -> f64 {
         self.now.time
     }

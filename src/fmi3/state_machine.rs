@@ -1,0 +1,86 @@
+//! The FMI 3.0 co-simulation state machine without event mode (FMI 3.0, section 4.3.4):
+//! for every function, the states in which a call is legal. The states are the core's:
+//! step complete is FMI 3.0's step mode; a step that returned fmi3Discard leaves the
+//! instance where only inspection, FMU state, terminate, reset and free remain (step
+//! failed), as in FMI 2.0.
+
+use crate::fmi::state_machine::{Mask, State, ALIVE, READABLE, WRITABLE};
+use State::*;
+
+/// The instance functions of the FMI 3.0 co-simulation API that these FMUs implement;
+/// every other exported function is [`Function::NotProvided`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Function {
+    /// fmi3SetDebugLogging
+    SetDebugLogging,
+    /// fmi3EnterInitializationMode
+    EnterInitializationMode,
+    /// fmi3ExitInitializationMode
+    ExitInitializationMode,
+    /// fmi3Terminate
+    Terminate,
+    /// fmi3Reset
+    Reset,
+    /// fmi3GetFloat64 .. fmi3GetBinary (every type; those without variables take none)
+    GetValues,
+    /// fmi3SetFloat64 .. fmi3SetBinary
+    SetValues,
+    /// fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState and the serialization functions
+    FmuState,
+    /// fmi3DoStep
+    DoStep,
+    /// What the model description declares absent (event mode, clocks, derivatives,
+    /// configuration mode, per-element dependencies, model exchange and scheduled
+    /// execution functions): answered with fmi3Error and a message saying so.
+    NotProvided,
+}
+
+impl Function {
+    /// The states in which the standard allows the call.
+    pub const fn allowed(self) -> Mask {
+        match self {
+            Function::SetDebugLogging
+            | Function::Reset
+            | Function::FmuState
+            | Function::NotProvided => ALIVE,
+            Function::EnterInitializationMode => Mask::of(&[Instantiated]),
+            Function::ExitInitializationMode => Mask::of(&[InitializationMode]),
+            // Terminate is also accepted after an error, as in FMI 2.0, so that a
+            // master's clean-up path does not fail a second time.
+            Function::Terminate => Mask::of(&[StepComplete, StepFailed, Error]),
+            Function::GetValues => READABLE,
+            Function::SetValues => WRITABLE,
+            Function::DoStep => Mask::of(&[StepComplete]),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::state_machine::ALL_STATES;
+
+    #[test]
+    fn do_step_only_in_step_mode() {
+        for s in ALL_STATES {
+            assert_eq!(Function::DoStep.allowed().contains(s), s == StepComplete);
+        }
+    }
+
+    #[test]
+    fn fatal_state_allows_nothing() {
+        let functions = [
+            Function::SetDebugLogging,
+            Function::Reset,
+            Function::GetValues,
+            Function::SetValues,
+            Function::DoStep,
+            Function::FmuState,
+            Function::Terminate,
+            Function::NotProvided,
+        ];
+        for f in functions {
+            assert!(!f.allowed().contains(Fatal), "{f:?}");
+        }
+    }
+}
