@@ -1,15 +1,18 @@
-//! The FMI 2.0 C types of `antisway::fmi2::sys` (declared by hand so that the FMU
-//! libraries do not link `fmi-sys`) against `fmi-sys`'s bindgen output of the standard's
-//! headers: every exported function must have the header's signature, and every type,
-//! constant and struct layout must agree. The signatures and types are checked at compile
+//! The FMI 2.0 and 3.0 C types of `antisway::fmi2::sys` and `antisway::fmi3::sys`
+//! (declared by hand so that the FMU libraries do not link `fmi-sys`) against `fmi-sys`'s
+//! bindgen output of the standard's headers: every exported function must have the
+//! header's signature, and every type, constant and struct layout must agree. The signatures and types are checked at compile
 //! time (a mismatch does not build); the constants and layout when the tests run.
 
 use antisway::fmi2::sys as ours;
+use antisway::fmi3::sys as ours3;
 use fmi_sys::fmi2 as header;
+use fmi_sys::fmi3 as header3;
 use std::mem::{align_of, offset_of, size_of};
 
-// One FMU's exports, compiled into this test binary (which loads no FMU).
+// One FMU's exports of each version, compiled into this test binary (which loads no FMU).
 antisway::export_fmu!(antisway::fmus::input_shaper::InputShaper);
+antisway::export_fmu3!(antisway::fmus::input_shaper::InputShaper);
 
 /// Coerce each exported function to the header's function-pointer type: a different
 /// argument or return type is a compile error.
@@ -17,6 +20,16 @@ macro_rules! same_signatures {
     ($($name:ident => $header_type:ident),* $(,)?) => {
         [$((stringify!($name), {
             let f: header::$header_type = Some(fmi2_exports::$name);
+            f.is_some()
+        })),*]
+    };
+}
+
+/// The same for FMI 3.0.
+macro_rules! same_signatures3 {
+    ($($name:ident => $header_type:ident),* $(,)?) => {
+        [$((stringify!($name), {
+            let f: header3::$header_type = Some(fmi3_exports::$name);
             f.is_some()
         })),*]
     };
@@ -143,4 +156,132 @@ fn the_status_type_and_kind_constants_are_the_headers() {
     for (a, b) in statuses.into_iter().chain(types).chain(kinds) {
         assert_eq!(a, b);
     }
+}
+
+#[test]
+fn every_fmi3_function_of_the_header_is_exported_with_its_signature() {
+    let checked = same_signatures3!(
+        fmi3ActivateModelPartition => fmi3ActivateModelPartitionTYPE,
+        fmi3CompletedIntegratorStep => fmi3CompletedIntegratorStepTYPE,
+        fmi3DeserializeFMUState => fmi3DeserializeFMUStateTYPE,
+        fmi3DoStep => fmi3DoStepTYPE,
+        fmi3EnterConfigurationMode => fmi3EnterConfigurationModeTYPE,
+        fmi3EnterContinuousTimeMode => fmi3EnterContinuousTimeModeTYPE,
+        fmi3EnterEventMode => fmi3EnterEventModeTYPE,
+        fmi3EnterInitializationMode => fmi3EnterInitializationModeTYPE,
+        fmi3EnterStepMode => fmi3EnterStepModeTYPE,
+        fmi3EvaluateDiscreteStates => fmi3EvaluateDiscreteStatesTYPE,
+        fmi3ExitConfigurationMode => fmi3ExitConfigurationModeTYPE,
+        fmi3ExitInitializationMode => fmi3ExitInitializationModeTYPE,
+        fmi3FreeFMUState => fmi3FreeFMUStateTYPE,
+        fmi3FreeInstance => fmi3FreeInstanceTYPE,
+        fmi3GetAdjointDerivative => fmi3GetAdjointDerivativeTYPE,
+        fmi3GetBinary => fmi3GetBinaryTYPE,
+        fmi3GetBoolean => fmi3GetBooleanTYPE,
+        fmi3GetClock => fmi3GetClockTYPE,
+        fmi3GetContinuousStateDerivatives => fmi3GetContinuousStateDerivativesTYPE,
+        fmi3GetContinuousStates => fmi3GetContinuousStatesTYPE,
+        fmi3GetDirectionalDerivative => fmi3GetDirectionalDerivativeTYPE,
+        fmi3GetEventIndicators => fmi3GetEventIndicatorsTYPE,
+        fmi3GetFMUState => fmi3GetFMUStateTYPE,
+        fmi3GetFloat32 => fmi3GetFloat32TYPE,
+        fmi3GetFloat64 => fmi3GetFloat64TYPE,
+        fmi3GetInt16 => fmi3GetInt16TYPE,
+        fmi3GetInt32 => fmi3GetInt32TYPE,
+        fmi3GetInt64 => fmi3GetInt64TYPE,
+        fmi3GetInt8 => fmi3GetInt8TYPE,
+        fmi3GetIntervalDecimal => fmi3GetIntervalDecimalTYPE,
+        fmi3GetIntervalFraction => fmi3GetIntervalFractionTYPE,
+        fmi3GetNominalsOfContinuousStates => fmi3GetNominalsOfContinuousStatesTYPE,
+        fmi3GetNumberOfContinuousStates => fmi3GetNumberOfContinuousStatesTYPE,
+        fmi3GetNumberOfEventIndicators => fmi3GetNumberOfEventIndicatorsTYPE,
+        fmi3GetNumberOfVariableDependencies => fmi3GetNumberOfVariableDependenciesTYPE,
+        fmi3GetOutputDerivatives => fmi3GetOutputDerivativesTYPE,
+        fmi3GetShiftDecimal => fmi3GetShiftDecimalTYPE,
+        fmi3GetShiftFraction => fmi3GetShiftFractionTYPE,
+        fmi3GetString => fmi3GetStringTYPE,
+        fmi3GetUInt16 => fmi3GetUInt16TYPE,
+        fmi3GetUInt32 => fmi3GetUInt32TYPE,
+        fmi3GetUInt64 => fmi3GetUInt64TYPE,
+        fmi3GetUInt8 => fmi3GetUInt8TYPE,
+        fmi3GetVariableDependencies => fmi3GetVariableDependenciesTYPE,
+        fmi3GetVersion => fmi3GetVersionTYPE,
+        fmi3InstantiateCoSimulation => fmi3InstantiateCoSimulationTYPE,
+        fmi3InstantiateModelExchange => fmi3InstantiateModelExchangeTYPE,
+        fmi3InstantiateScheduledExecution => fmi3InstantiateScheduledExecutionTYPE,
+        fmi3Reset => fmi3ResetTYPE,
+        fmi3SerializeFMUState => fmi3SerializeFMUStateTYPE,
+        fmi3SerializedFMUStateSize => fmi3SerializedFMUStateSizeTYPE,
+        fmi3SetBinary => fmi3SetBinaryTYPE,
+        fmi3SetBoolean => fmi3SetBooleanTYPE,
+        fmi3SetClock => fmi3SetClockTYPE,
+        fmi3SetContinuousStates => fmi3SetContinuousStatesTYPE,
+        fmi3SetDebugLogging => fmi3SetDebugLoggingTYPE,
+        fmi3SetFMUState => fmi3SetFMUStateTYPE,
+        fmi3SetFloat32 => fmi3SetFloat32TYPE,
+        fmi3SetFloat64 => fmi3SetFloat64TYPE,
+        fmi3SetInt16 => fmi3SetInt16TYPE,
+        fmi3SetInt32 => fmi3SetInt32TYPE,
+        fmi3SetInt64 => fmi3SetInt64TYPE,
+        fmi3SetInt8 => fmi3SetInt8TYPE,
+        fmi3SetIntervalDecimal => fmi3SetIntervalDecimalTYPE,
+        fmi3SetIntervalFraction => fmi3SetIntervalFractionTYPE,
+        fmi3SetShiftDecimal => fmi3SetShiftDecimalTYPE,
+        fmi3SetShiftFraction => fmi3SetShiftFractionTYPE,
+        fmi3SetString => fmi3SetStringTYPE,
+        fmi3SetTime => fmi3SetTimeTYPE,
+        fmi3SetUInt16 => fmi3SetUInt16TYPE,
+        fmi3SetUInt32 => fmi3SetUInt32TYPE,
+        fmi3SetUInt64 => fmi3SetUInt64TYPE,
+        fmi3SetUInt8 => fmi3SetUInt8TYPE,
+        fmi3Terminate => fmi3TerminateTYPE,
+        fmi3UpdateDiscreteStates => fmi3UpdateDiscreteStatesTYPE,
+    );
+    // All 75 functions of fmi3Functions.h (tests/python/test_fmi3.py checks that the
+    // libraries export exactly these).
+    assert_eq!(checked.len(), 75);
+    assert!(checked.iter().all(|(_, ok)| *ok));
+}
+
+#[test]
+fn the_fmi3_status_constants_are_the_headers_and_the_cores() {
+    use antisway::fmi::Status;
+    let pairs: [(ours3::fmi3Status, header3::fmi3Status, Option<Status>); 5] = [
+        (
+            ours3::fmi3Status_fmi3OK,
+            header3::fmi3Status_fmi3OK,
+            Some(Status::Ok),
+        ),
+        (
+            ours3::fmi3Status_fmi3Warning,
+            header3::fmi3Status_fmi3Warning,
+            None,
+        ),
+        (
+            ours3::fmi3Status_fmi3Discard,
+            header3::fmi3Status_fmi3Discard,
+            Some(Status::Discard),
+        ),
+        (
+            ours3::fmi3Status_fmi3Error,
+            header3::fmi3Status_fmi3Error,
+            Some(Status::Error),
+        ),
+        (
+            ours3::fmi3Status_fmi3Fatal,
+            header3::fmi3Status_fmi3Fatal,
+            Some(Status::Fatal),
+        ),
+    ];
+    for (a, b, core) in pairs {
+        assert_eq!(a, b);
+        // The core's status converts to the same code (both APIs share the codes).
+        if let Some(status) = core {
+            assert_eq!(std::ffi::c_uint::from(status), a);
+        }
+    }
+    let logger: ours3::fmi3LogMessageCallback = None::<header3::fmi3LogMessageCallback>.flatten();
+    let update: ours3::fmi3IntermediateUpdateCallback =
+        None::<header3::fmi3IntermediateUpdateCallback>.flatten();
+    assert!(logger.is_none() && update.is_none());
 }

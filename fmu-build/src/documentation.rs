@@ -66,9 +66,9 @@ pub fn with_binaries(page: &str, binaries: &[String]) -> Option<String> {
     ))
 }
 
-/// An HTML page listing the model's platforms (the `binaries` in the archive), variables
-/// and enumeration types.
-pub fn html(interface: &Interface, binaries: &[String]) -> String {
+/// An HTML page of the `fmi_version` archive listing the model's platforms (the
+/// `binaries` in the archive), variables and enumeration types.
+pub fn html(interface: &Interface, fmi_version: &str, binaries: &[String]) -> String {
     let mut rows = String::new();
     for v in interface.variables {
         let causality = match v.causality {
@@ -99,7 +99,7 @@ pub fn html(interface: &Interface, binaries: &[String]) -> String {
     }
     format!(
         "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{id}</title></head><body>\n\
-         <h1>{id}</h1>\n<p>{description}</p>\n\
+         <h1>{id}</h1>\n<p>{description}</p>\n<p>{fmi_version} co-simulation FMU.</p>\n\
          <h2>Platforms</h2>\n<p>This archive carries a library for each of these platforms:</p>\n\
          {PLATFORMS_START}{platforms}{PLATFORMS_END}\
          <p>A platform not listed here, such as darwin64 (macOS), is added by building the FMU there \
@@ -122,14 +122,14 @@ mod tests {
     #[test]
     fn the_list_of_binaries_is_written_and_can_be_replaced() {
         let one = ["binaries/linux64/MotionProfile.so".to_string()];
-        let page = html(MotionProfile::INTERFACE, &one);
+        let page = html(MotionProfile::INTERFACE, "FMI 2.0", &one);
         assert!(page.contains("<li>linux64: <code>binaries/linux64/MotionProfile.so</code></li>"));
         let two = [
             one[0].clone(),
             "binaries/win64/MotionProfile.dll".to_string(),
         ];
         let merged = with_binaries(&page, &two).unwrap();
-        assert_eq!(merged, html(MotionProfile::INTERFACE, &two));
+        assert_eq!(merged, html(MotionProfile::INTERFACE, "FMI 2.0", &two));
         assert_eq!(with_binaries("<html></html>", &two), None);
     }
 }

@@ -1,6 +1,7 @@
-//! fmu-build: compiles each FMU's cdylib in release mode for every platform this machine
-//! can build (linux64 and, cross-compiled, win64), packages the `.fmu` archives into
-//! `target/fmu/`, then the system of all three, `target/fmu/CraneSystem.ssp`.
+//! fmu-build: compiles each FMU's FMI 2.0 and FMI 3.0 cdylibs in release mode for every
+//! platform this machine can build (x86_64 Linux and, cross-compiled, Windows and aarch64
+//! Linux), packages the FMI 2.0 archives into `target/fmu/` and the FMI 3.0 ones into
+//! `target/fmu/fmi3/`, then the system of all three, `target/fmu/CraneSystem.ssp`.
 //!
 //! ```text
 //! cargo run -p fmu-build --release                          # every FMU, every platform it can
@@ -15,12 +16,14 @@ mod documentation;
 mod merge;
 mod platform;
 mod ssp;
+mod version;
 
-use antisway::fmi2::{guid, model_description};
+use antisway::fmi2::model_description;
 use catalogue::{Fmu, FMUS};
 use platform::{Platform, PLATFORMS};
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
+use version::Version;
 
 /// The workspace root (the parent of this crate).
 fn workspace_root() -> PathBuf {
@@ -37,7 +40,8 @@ fn target_dir(root: &Path) -> PathBuf {
         .unwrap_or_else(|| root.join("target"))
 }
 
-/// Compile the cdylibs of all FMUs in release mode for `platform`.
+/// Compile the cdylibs of all FMUs in release mode for `platform`: of each FMI version
+/// that has a folder for it.
 fn compile(root: &Path, platform: &Platform) -> Result<(), String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut command = Command::new(cargo);
@@ -47,8 +51,17 @@ fn compile(root: &Path, platform: &Platform) -> Result<(), String> {
     if !platform.is_host() {
         command.args(["--target", platform.rust_target]);
     }
-    for fmu in FMUS {
-        command.args(["-p", fmu.package]);
+    if let Some((variable, linker)) = platform.linker_variable() {
+        if std::env::var_os(&variable).is_none() {
+            command.env(variable, linker);
+        }
+    }
+    for version in Version::ALL {
+        if version.folder(platform).is_some() {
+            for fmu in FMUS {
+                command.args(["-p", version.package(fmu)]);
+            }
+        }
     }
     let status = command
         .status()
@@ -61,9 +74,11 @@ fn compile(root: &Path, platform: &Platform) -> Result<(), String> {
     })
 }
 
-/// Write `<out_dir>/<modelIdentifier>.fmu` with the libraries built for `platforms`.
+/// Write `<out_dir>/<modelIdentifier>.fmu` of `version` with the libraries built for
+/// those of `platforms` that the version has a folder for.
 fn package(
     fmu: &Fmu,
+    version: Version,
     platforms: &[&Platform],
     target: &Path,
     out_dir: &Path,
@@ -72,26 +87,29 @@ fn package(
     interface.validate().map_err(|e| e.to_string())?;
     let mut binaries = Vec::new();
     for platform in platforms {
+        let Some(folder) = version.folder(platform) else {
+            continue;
+        };
         let library = platform
             .release_dir(target)
-            .join(platform.library_file(fmu.library));
+            .join(platform.library_file(version.library(fmu)));
         let bytes = std::fs::read(&library)
             .map_err(|e| format!("cannot read {}: {e}", library.display()))?;
         let name = format!(
-            "binaries/{}/{}.{}",
-            platform.name, interface.model_identifier, platform.extension
+            "binaries/{folder}/{}.{}",
+            interface.model_identifier, platform.extension
         );
         binaries.push(archive::Entry::new(&name, bytes));
     }
     let binary_names: Vec<String> = binaries.iter().map(|b| b.name().to_string()).collect();
     let mut files = vec![archive::Entry::new(
         "modelDescription.xml",
-        model_description(interface).into_bytes(),
+        version.model_description(interface).into_bytes(),
     )];
     files.extend(binaries);
     files.push(archive::Entry::new(
         "documentation/index.html",
-        documentation::html(interface, &binary_names).into_bytes(),
+        documentation::html(interface, version.label(), &binary_names).into_bytes(),
     ));
     let path = out_dir.join(format!("{}.fmu", interface.model_identifier));
     archive::write(&path, &files).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
@@ -136,27 +154,28 @@ fn build_all(requested_platforms: Option<&str>) -> Result<(), String> {
     for platform in &platforms {
         compile(&root, platform)?;
     }
-    let out_dir = target.join("fmu");
-    std::fs::create_dir_all(&out_dir)
-        .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     println!("Built:");
-    for fmu in FMUS {
-        let path = package(fmu, &platforms, &target, &out_dir)?;
-        let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
-        let shown = path.strip_prefix(&root).unwrap_or(&path);
-        println!(
-            "  {}  {} kB  GUID {}  {} variables  platforms {}",
-            shown.display(),
-            size.div_ceil(1024),
-            guid(fmu.interface),
-            fmu.interface.variables.len(),
-            platforms
-                .iter()
-                .map(|p| p.name)
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
+    for version in Version::ALL {
+        let out_dir = version.out_dir(&target);
+        std::fs::create_dir_all(&out_dir)
+            .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+        let folders: Vec<&str> = platforms.iter().filter_map(|p| version.folder(p)).collect();
+        for fmu in FMUS {
+            let path = package(fmu, version, &platforms, &target, &out_dir)?;
+            let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+            let shown = path.strip_prefix(&root).unwrap_or(&path);
+            println!(
+                "  {}  {} kB  {} {}  {} variables  platforms {}",
+                shown.display(),
+                size.div_ceil(1024),
+                version.token_name(),
+                version.token(fmu.interface),
+                fmu.interface.variables.len(),
+                folders.join(", ")
+            );
+        }
     }
+    let out_dir = Version::Fmi2.out_dir(&target);
     let system = &ssp::CRANE_SYSTEM;
     match ssp::write(system, &out_dir, FMUS)? {
         ssp::Outcome::Written(path) => {
@@ -213,8 +232,9 @@ fn write_descriptions() -> Result<(), String> {
 const USAGE: &str = "usage: fmu-build [build] [--platforms P1,P2]
        fmu-build merge A.fmu B.fmu ... -o OUT.fmu
        fmu-build descriptions
-  build         compile and package every FMU into target/fmu/ (the default), for every
-                platform this machine can build (linux64, win64), or for --platforms
+  build         compile and package every FMU into target/fmu/ (FMI 2.0) and
+                target/fmu/fmi3/ (FMI 3.0), the default, for every platform this machine
+                can build (linux64, win64, aarch64-linux), or for --platforms
   merge         one FMU with the binaries of all inputs (builds of the same model
                 description made on other machines, e.g. darwin64 on a Mac)
   descriptions  rewrite modelDescription/*.xml (FMI 2.0) and modelDescription/fmi3/*.xml

@@ -3,11 +3,17 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// One FMI 2.0 platform: the `binaries/<name>/` folder and how to build its library.
+/// One platform: its `binaries/<folder>/` in FMI 2.0 and 3.0 archives and how to build
+/// its library.
 #[derive(Debug, PartialEq, Eq)]
 pub struct Platform {
-    /// The folder name of the FMI 2.0 standard (`linux64`, `win64`, `darwin64`).
+    /// The name `--platforms` takes: the FMI 2.0 folder where there is one.
     pub name: &'static str,
+    /// The folder of the FMI 2.0 standard (`linux64`, `win64`, `darwin64`); FMI 2.0 has
+    /// none for aarch64.
+    pub fmi2_folder: Option<&'static str>,
+    /// The folder of the FMI 3.0 standard (`x86_64-linux`, `aarch64-linux`, ...).
+    pub fmi3_folder: &'static str,
     /// The Rust target triple that builds it.
     pub rust_target: &'static str,
     /// The library's file name before the crate name (`lib` or nothing).
@@ -26,6 +32,8 @@ pub struct Platform {
 pub const PLATFORMS: &[Platform] = &[
     Platform {
         name: "linux64",
+        fmi2_folder: Some("linux64"),
+        fmi3_folder: "x86_64-linux",
         rust_target: "x86_64-unknown-linux-gnu",
         prefix: "lib",
         extension: "so",
@@ -35,6 +43,8 @@ pub const PLATFORMS: &[Platform] = &[
     },
     Platform {
         name: "win64",
+        fmi2_folder: Some("win64"),
+        fmi3_folder: "x86_64-windows",
         rust_target: "x86_64-pc-windows-gnu",
         prefix: "",
         extension: "dll",
@@ -43,7 +53,20 @@ pub const PLATFORMS: &[Platform] = &[
         host_os: None,
     },
     Platform {
+        name: "aarch64-linux",
+        fmi2_folder: None,
+        fmi3_folder: "aarch64-linux",
+        rust_target: "aarch64-unknown-linux-gnu",
+        prefix: "lib",
+        extension: "so",
+        linker: "aarch64-linux-gnu-gcc",
+        linker_install: "apt-get install gcc-aarch64-linux-gnu libc6-dev-arm64-cross (scripts/install-deps does)",
+        host_os: None,
+    },
+    Platform {
         name: "darwin64",
+        fmi2_folder: Some("darwin64"),
+        fmi3_folder: "x86_64-darwin",
         rust_target: "x86_64-apple-darwin",
         prefix: "lib",
         extension: "dylib",
@@ -85,6 +108,15 @@ impl Platform {
     /// The file name of the library of the crate `library` (`lib<library>.so`, ...).
     pub fn library_file(&self, library: &str) -> String {
         format!("{}{library}.{}", self.prefix, self.extension)
+    }
+
+    /// The environment variable that tells cargo this target's linker, and the linker,
+    /// for a target that is not the host's (cargo's default `cc` links only the host).
+    pub fn linker_variable(&self) -> Option<(String, &'static str)> {
+        (!self.is_host()).then(|| {
+            let triple = self.rust_target.to_uppercase().replace('-', "_");
+            (format!("CARGO_TARGET_{triple}_LINKER"), self.linker)
+        })
     }
 
     /// Where `cargo build --release` leaves the libraries for this platform.
@@ -164,7 +196,10 @@ mod tests {
             "x86_64-pc-windows-gnu"
         );
         let message = by_name("win32").unwrap_err();
-        assert!(message.contains("'win32'") && message.contains("linux64, win64, darwin64"));
+        assert!(
+            message.contains("'win32'")
+                && message.contains("linux64, win64, aarch64-linux, darwin64")
+        );
     }
 
     #[test]
@@ -177,7 +212,15 @@ mod tests {
     #[test]
     fn library_files_follow_each_platforms_convention() {
         let names: Vec<_> = PLATFORMS.iter().map(|p| p.library_file("shaper")).collect();
-        assert_eq!(names, ["libshaper.so", "shaper.dll", "libshaper.dylib"]);
+        assert_eq!(
+            names,
+            [
+                "libshaper.so",
+                "shaper.dll",
+                "libshaper.so",
+                "libshaper.dylib"
+            ]
+        );
     }
 
     #[test]
@@ -193,9 +236,23 @@ mod tests {
     }
 
     #[test]
+    fn a_cross_target_names_its_linker_for_cargo() {
+        let aarch64 = by_name("aarch64-linux").unwrap();
+        let expected = (
+            "CARGO_TARGET_AARCH64_UNKNOWN_LINUX_GNU_LINKER".to_string(),
+            "aarch64-linux-gnu-gcc",
+        );
+        if !aarch64.is_host() {
+            assert_eq!(aarch64.linker_variable(), Some(expected));
+        }
+    }
+
+    #[test]
     fn a_missing_target_says_how_to_install_it() {
         let bogus = Platform {
             name: "test64",
+            fmi2_folder: None,
+            fmi3_folder: "test64",
             rust_target: "x86_64-unknown-none-test",
             prefix: "",
             extension: "bin",

@@ -796,6 +796,8 @@ mod tests {
                 interface: f.interface,
                 package: f.package,
                 library: f.library,
+                fmi3_package: f.fmi3_package,
+                fmi3_library: f.fmi3_library,
             })
             .collect();
         let reason = ssd(&CRANE_SYSTEM, &without).unwrap().unwrap_err();

@@ -27,6 +27,19 @@ pub enum Status {
     Fatal,
 }
 
+/// The C status: fmi2Status and fmi3Status share their codes (OK 0, Warning 1,
+/// Discard 2, Error 3, Fatal 4; `tests/c_types.rs` checks both headers).
+impl From<Status> for std::ffi::c_uint {
+    fn from(s: Status) -> Self {
+        match s {
+            Status::Ok => 0,
+            Status::Discard => 2,
+            Status::Error => 3,
+            Status::Fatal => 4,
+        }
+    }
+}
+
 /// Why a call failed.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum CallError {

@@ -17,17 +17,6 @@ use crate::fmi::values::{Value, Values};
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-impl From<Status> for fmi2Status {
-    fn from(s: Status) -> Self {
-        match s {
-            Status::Ok => fmi2Status_fmi2OK,
-            Status::Discard => fmi2Status_fmi2Discard,
-            Status::Error => fmi2Status_fmi2Error,
-            Status::Fatal => fmi2Status_fmi2Fatal,
-        }
-    }
-}
-
 /// The master's fmi2CallbackLogger, with the environment and instance name it is called
 /// with.
 #[derive(Debug)]
