@@ -1,22 +1,26 @@
-//! The same numbers on every platform. The paper's cases (MotionProfile -> InputShaper ->
-//! OverheadCrane, the master of examples/paper.py) and the FMI 2.0 state-machine table
-//! (every function in every state) run through the `fmi` crate against the built FMUs and
-//! are written as a record, `target/platform-parity/<platform>.txt`.
+//! The same numbers on every platform, and in both FMI versions. The paper's cases
+//! (MotionProfile -> InputShaper -> OverheadCrane, the master of examples/paper.py) run
+//! through the `fmi` crate against the built FMI 2.0 and FMI 3.0 FMUs, and the FMI 2.0
+//! state-machine table (every function in every state) against the FMI 2.0 ones; each is
+//! written as a record, `target/platform-parity/fmi<N>-<platform>.txt`.
 //!
-//! Run natively, the test records the linux64 binaries. Cross-compiled for
-//! `x86_64-pc-windows-gnu` and run under Wine (`scripts/wine-test`), it loads the win64
-//! DLLs of the same archives and requires its record to equal the linux64 one bit for bit:
-//! the models take their transcendental functions from `libm` (src/math.rs), so nothing
-//! depends on the platform's C library, and the inputs here are computed without it.
-//! Whether the linux64 numbers are right is the business of the other tests (fmpy against
-//! closed forms and scipy); a few checks below make sure the record is not empty talk.
+//! Run natively (x86_64 Linux), the test writes the reference records and requires the
+//! FMI 3.0 FMUs to give the FMI 2.0 FMUs' numbers bit for bit (one model code).
+//! Cross-compiled and run under Wine (`x86_64-pc-windows-gnu`) or qemu-user
+//! (`aarch64-unknown-linux-gnu`) by `scripts/cross-test`, it loads the Windows or aarch64
+//! binaries of the same archives and requires its records to equal the reference ones bit
+//! for bit: the models take their transcendental functions from `libm` (src/math.rs), so
+//! nothing depends on the platform's C library, and the inputs here are computed without
+//! it. FMI 2.0 has no aarch64 platform, so there only the FMI 3.0 record is made.
+//! Whether the numbers are right is the business of the other tests (fmpy against closed
+//! forms and scipy); a few checks below make sure the record is not empty talk.
 
 use antisway::fmi::{Causality, Interface, Kind, Model};
 use antisway::fmus::input_shaper::{self, InputShaper};
 use antisway::fmus::motion_profile::{self, MotionProfile};
 use antisway::fmus::overhead_crane::{self, OverheadCrane};
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi3::import::Fmi3Import;
 use fmi::traits::FmiImport;
 use fmi_sys::fmi2 as c;
 use std::ffi::CString;
@@ -25,51 +29,216 @@ use std::path::PathBuf;
 
 mod common;
 
-/// The FMI 2.0 platform this test binary runs on.
-const PLATFORM: &str = if cfg!(windows) { "win64" } else { "linux64" };
+/// The FMI 2.0 platform this test binary runs on, if FMI 2.0 names one.
+const FMI2_PLATFORM: Option<&str> = if cfg!(target_arch = "aarch64") {
+    None
+} else if cfg!(windows) {
+    Some("win64")
+} else {
+    Some("linux64")
+};
 
-fn record_path(platform: &str) -> PathBuf {
+/// The FMI 3.0 platform this test binary runs on.
+const FMI3_PLATFORM: &str = if cfg!(target_arch = "aarch64") {
+    "aarch64-linux"
+} else if cfg!(windows) {
+    "x86_64-windows"
+} else {
+    "x86_64-linux"
+};
+
+fn record_path(version: &str, platform: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("target/platform-parity")
-        .join(format!("{platform}.txt"))
+        .join(format!("{version}-{platform}.txt"))
 }
 
-#[test]
-fn every_platform_computes_the_linux64_record_bit_for_bit() {
-    let mut record = String::new();
-    paper_cases(&mut record);
-    state_machine_table(&mut record);
-    let path = record_path(PLATFORM);
+/// Write `record` as this platform's, and on another platform than the reference one
+/// require it to equal the reference record line for line.
+fn write_and_compare(version: &str, platform: &str, reference: &str, record: &str) {
+    let path = record_path(version, platform);
     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-    std::fs::write(&path, &record).unwrap();
-    if PLATFORM == "linux64" {
+    std::fs::write(&path, record).unwrap();
+    if platform == reference {
         return;
     }
-    let reference_path = record_path("linux64");
-    let reference = std::fs::read_to_string(&reference_path).unwrap_or_else(|e| {
+    let reference_path = record_path(version, reference);
+    let expected = std::fs::read_to_string(&reference_path).unwrap_or_else(|e| {
         panic!(
             "{} is missing ({e}): run `cargo test --test platform_parity` natively first",
             reference_path.display()
         )
     });
-    let differing: Vec<_> = reference
+    assert_eq!(
+        expected.lines().count(),
+        record.lines().count(),
+        "{version}: the records of {reference} and {platform} have different lengths"
+    );
+    let differing: Vec<_> = expected
         .lines()
         .zip(record.lines())
         .enumerate()
         .filter(|(_, (a, b))| a != b)
         .collect();
-    assert_eq!(
-        reference.lines().count(),
-        record.lines().count(),
-        "the records have different lengths"
-    );
-    if let Some((line, (linux, here))) = differing.first() {
+    if let Some((line, (there, here))) = differing.first() {
         panic!(
-            "{} of {} lines differ from linux64; the first, line {}:\n  linux64: {linux}\n  {PLATFORM}: {here}",
+            "{version}: {} of {} lines differ from {reference}; the first, line {}:\n  {reference}: {there}\n  {platform}: {here}",
             differing.len(),
             record.lines().count(),
             line + 1
         );
+    }
+}
+
+#[test]
+fn every_platform_and_version_computes_the_reference_records_bit_for_bit() {
+    let mut fmi3 = String::new();
+    paper_cases::<Fmi3>(&mut fmi3);
+    write_and_compare("fmi3", FMI3_PLATFORM, "x86_64-linux", &fmi3);
+    if let Some(platform) = FMI2_PLATFORM {
+        let mut fmi2 = String::new();
+        paper_cases::<Fmi2>(&mut fmi2);
+        // One model code: the FMI 3.0 FMUs compute the FMI 2.0 FMUs' numbers.
+        assert!(
+            fmi2 == fmi3,
+            "the FMI 3.0 paper cases differ from the FMI 2.0 ones"
+        );
+        state_machine_table(&mut fmi2);
+        write_and_compare("fmi2", platform, "linux64", &fmi2);
+    }
+}
+
+// ---- the two importers ---------------------------------------------------------------
+
+/// A co-simulation slave as the paper's master uses it.
+trait Slave {
+    fn set(&mut self, vrs: &[u32], values: &[f64]);
+    fn get(&mut self, vrs: &[u32], values: &mut [f64]);
+    fn step(&mut self, t: f64, h: f64);
+}
+
+/// One FMI version of the `fmi` crate: importing a built FMU and starting an instance.
+trait Version {
+    type Import;
+    type Slave: Slave;
+    fn import(name: &str) -> Self::Import;
+    /// An instance with the Real parameters `reals` and the Enumerations `items` set,
+    /// initialized at t = 0.
+    fn start(
+        import: &Self::Import,
+        name: &str,
+        reals: &[(u32, f64)],
+        items: &[(u32, i32)],
+    ) -> Self::Slave;
+}
+
+struct Fmi2;
+struct Fmi3;
+
+impl Slave for fmi::fmi2::instance::InstanceCS {
+    fn set(&mut self, vrs: &[u32], values: &[f64]) {
+        use fmi::fmi2::instance::Common;
+        self.set_real(vrs, values).ok().unwrap();
+    }
+    fn get(&mut self, vrs: &[u32], values: &mut [f64]) {
+        use fmi::fmi2::instance::Common;
+        self.get_real(vrs, values).ok().unwrap();
+    }
+    fn step(&mut self, t: f64, h: f64) {
+        use fmi::fmi2::instance::CoSimulation;
+        self.do_step(t, h, true).ok().unwrap();
+    }
+}
+
+impl Version for Fmi2 {
+    type Import = Fmi2Import;
+    type Slave = fmi::fmi2::instance::InstanceCS;
+    fn import(name: &str) -> Fmi2Import {
+        common::import(name)
+    }
+    fn start(
+        import: &Fmi2Import,
+        name: &str,
+        reals: &[(u32, f64)],
+        items: &[(u32, i32)],
+    ) -> Self::Slave {
+        use fmi::fmi2::instance::Common;
+        let mut instance = import.instantiate_cs(name, false, false).unwrap();
+        instance.setup_experiment(None, 0.0, None).unwrap();
+        instance.enter_initialization_mode().unwrap();
+        for &(vr, value) in reals {
+            instance.set_real(&[vr], &[value]).ok().unwrap();
+        }
+        for &(vr, value) in items {
+            instance.set_integer(&[vr], &[value]).ok().unwrap();
+        }
+        instance.exit_initialization_mode().ok().unwrap();
+        instance
+    }
+}
+
+impl Slave for fmi::fmi3::instance::InstanceCS {
+    fn set(&mut self, vrs: &[u32], values: &[f64]) {
+        use fmi::fmi3::GetSet;
+        self.set_float64(vrs, values).ok().unwrap();
+    }
+    fn get(&mut self, vrs: &[u32], values: &mut [f64]) {
+        use fmi::fmi3::GetSet;
+        self.get_float64(vrs, values).ok().unwrap();
+    }
+    fn step(&mut self, t: f64, h: f64) {
+        use fmi::fmi3::CoSimulation;
+        let (mut event, mut terminate, mut early) = (true, true, true);
+        let mut reached = f64::NAN;
+        self.do_step(
+            t,
+            h,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut reached,
+        )
+        .ok()
+        .unwrap();
+        // No event mode, no request to terminate, no early return: the whole step.
+        assert!(
+            !event && !terminate && !early && reached == t + h,
+            "{t} + {h}: {reached}"
+        );
+    }
+}
+
+impl Version for Fmi3 {
+    type Import = Fmi3Import;
+    type Slave = fmi::fmi3::instance::InstanceCS;
+    fn import(name: &str) -> Fmi3Import {
+        common::import3(name)
+    }
+    fn start(
+        import: &Fmi3Import,
+        name: &str,
+        reals: &[(u32, f64)],
+        items: &[(u32, i32)],
+    ) -> Self::Slave {
+        use fmi::fmi3::Fmi3Model;
+        use fmi::fmi3::{Common, GetSet};
+        let mut instance = import
+            .instantiate_cs(name, false, false, false, false, &[])
+            .unwrap();
+        instance
+            .enter_initialization_mode(None, 0.0, None)
+            .ok()
+            .unwrap();
+        for &(vr, value) in reals {
+            instance.set_float64(&[vr], &[value]).ok().unwrap();
+        }
+        for &(vr, value) in items {
+            // FMI 3.0 gives Enumerations Int64 values.
+            instance.set_int64(&[vr], &[i64::from(value)]).ok().unwrap();
+        }
+        instance.exit_initialization_mode().ok().unwrap();
+        instance
     }
 }
 
@@ -119,25 +288,6 @@ fn cases() -> Vec<Case> {
     out
 }
 
-fn started(
-    import: &Fmi2Import,
-    name: &str,
-    reals: &[(u32, f64)],
-    integers: &[(u32, i32)],
-) -> InstanceCS {
-    let mut instance = import.instantiate_cs(name, false, false).unwrap();
-    instance.setup_experiment(None, 0.0, None).unwrap();
-    instance.enter_initialization_mode().unwrap();
-    for &(vr, value) in reals {
-        instance.set_real(&[vr], &[value]).ok().unwrap();
-    }
-    for &(vr, value) in integers {
-        instance.set_integer(&[vr], &[value]).ok().unwrap();
-    }
-    instance.exit_initialization_mode().ok().unwrap();
-    instance
-}
-
 /// FNV-1a over the bits of every value of a run.
 fn fnv(hash: u64, value: f64) -> u64 {
     value.to_bits().to_le_bytes().iter().fold(hash, |h, &b| {
@@ -145,11 +295,11 @@ fn fnv(hash: u64, value: f64) -> u64 {
     })
 }
 
-fn paper_cases(record: &mut String) {
+fn paper_cases<V: Version>(record: &mut String) {
     let (profile_fmu, shaper_fmu, crane_fmu) = (
-        common::import("MotionProfile"),
-        common::import("InputShaper"),
-        common::import("OverheadCrane"),
+        V::import("MotionProfile"),
+        V::import("InputShaper"),
+        V::import("OverheadCrane"),
     );
     // As in examples/paper.py: the step divides the tap spacing (half a design period).
     let f_n = (G / L_DESIGN).sqrt() / (2.0 * std::f64::consts::PI);
@@ -163,14 +313,14 @@ fn paper_cases(record: &mut String) {
         use input_shaper::vr as s;
         use motion_profile::vr as p;
         use overhead_crane::vr as k;
-        let mut profile = started(&profile_fmu, "profile", &[], &[]);
-        let mut shaper = started(
+        let mut profile = V::start(&profile_fmu, "profile", &[], &[]);
+        let mut shaper = V::start(
             &shaper_fmu,
             "shaper",
             &[(s::F_N, f_n)],
             &[(s::SHAPER, case.shaper.1)],
         );
-        let mut crane = started(
+        let mut crane = V::start(
             &crane_fmu,
             "crane",
             &[(k::L, case.l), (k::M, case.m)],
@@ -196,14 +346,11 @@ fn paper_cases(record: &mut String) {
         let (mut u, mut y, mut out) = ([0.0; 2], [0.0; 2], [0.0; 4]);
         for step in 0..=steps {
             let t = step as f64 * h;
-            profile.get_real(&source, &mut u).ok().unwrap();
-            shaper.set_real(&[s::U_X, s::U_Y], &u).ok().unwrap();
-            shaper.get_real(&[s::Y_X, s::Y_Y], &mut y).ok().unwrap();
-            crane.set_real(&sink, &y).ok().unwrap();
-            crane
-                .get_real(&[k::THETA_X, k::THETA_Y, k::X, k::Y], &mut out)
-                .ok()
-                .unwrap();
+            profile.get(&source, &mut u);
+            shaper.set(&[s::U_X, s::U_Y], &u);
+            shaper.get(&[s::Y_X, s::Y_Y], &mut y);
+            crane.set(&sink, &y);
+            crane.get(&[k::THETA_X, k::THETA_Y, k::X, k::Y], &mut out);
             hash = u.iter().chain(&y).chain(&out).fold(hash, |h, &v| fnv(h, v));
             if step % 100 == 0 || step == steps {
                 let bits: Vec<String> = y
@@ -217,9 +364,9 @@ fn paper_cases(record: &mut String) {
                 residual = residual.max(out[0].abs()).max(out[1].abs());
             }
             if step < steps {
-                for instance in [&mut profile, &mut shaper, &mut crane] {
-                    instance.do_step(t, h, true).ok().unwrap();
-                }
+                profile.step(t, h);
+                shaper.step(t, h);
+                crane.step(t, h);
             }
         }
         writeln!(record, "{label} hash={hash:016x}").unwrap();

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{b0691824-a3f0-0b17-a0fa-1870cbab7efd}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{d719ee7e-6f05-e347-551e-5adfcad7f539}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -10,6 +10,8 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <Float64Type name="Hz" unit="Hz"/>
+    <Float64Type name="s" unit="s"/>
     <EnumerationType name="ShaperDesign">
       <Item name="none" value="1" description="No shaping: the command passes through unchanged."/>
       <Item name="ZV" value="2" description="Zero vibration: 2 impulses over half a period, no residual sway at the design frequency."/>
@@ -33,7 +35,7 @@
   <ModelVariables>
     <Float64 name="time" valueReference="16" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="shaper" valueReference="0" description="Shaper design" causality="parameter" variability="fixed" initial="exact" declaredType="ShaperDesign" start="2"/>
-    <Float64 name="f_n" valueReference="1" description="Design frequency of the mode to cancel (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="0.3153"/>
+    <Float64 name="f_n" valueReference="1" description="Design frequency of the mode to cancel (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.3153"/>
     <Float64 name="zeta" valueReference="2" description="Design damping ratio of the mode, in [0, 1) (curve-fitted EI designs: [0, 0.3] or [0, 0.2])" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
     <Float64 name="V_tol" valueReference="3" description="Tolerated residual vibration of the EI shapers (EI, SinghoseEI, TwoHumpEI, ThreeHumpEI) (fraction)" causality="parameter" variability="fixed" initial="exact" start="0.05"/>
     <Float64 name="u_x" valueReference="4" description="Command to shape, x axis" causality="input" variability="continuous" start="0"/>
@@ -41,13 +43,13 @@
     <Float64 name="y_x" valueReference="6" description="Shaped command, x axis: sum A_i u_x(t - t_i)" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="y_y" valueReference="7" description="Shaped command, y axis: sum A_i u_y(t - t_i)" causality="output" variability="continuous" initial="calculated"/>
     <Int32 name="n_impulses" valueReference="8" description="Number of impulses of the designed shaper" causality="calculatedParameter" variability="fixed" initial="calculated"/>
-    <Float64 name="duration" valueReference="9" description="Shaper duration: time of the last impulse" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
+    <Float64 name="duration" valueReference="9" description="Shaper duration: time of the last impulse" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="s"/>
     <Float64 name="V_design" valueReference="10" description="Residual vibration of the designed shaper at the design frequency and damping (fraction)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
     <Float64 name="I_5" valueReference="11" description="Insensitivity: width of the band of omega/omega_n where the residual vibration is at most 5 %" causality="calculatedParameter" variability="fixed" initial="calculated"/>
     <Boolean name="track_frequency" valueReference="12" description="Follow the input f_n_in instead of f_n: each delay tau_k solves integral over [t - tau_k, t] of f_n_in = f_n t_k" causality="parameter" variability="fixed" initial="exact" start="false"/>
     <Boolean name="jacobian_form" valueReference="13" description="With track_frequency: y = sum A_k (1 - tau_k&apos;) u(t - tau_k), which keeps the integral of u (use on accelerations); false: y = sum A_k u(t - tau_k), which keeps a settled value (positions, velocities)" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="f_n_min" valueReference="14" description="Lowest f_n_in accepted with track_frequency (&gt; 0): the input history kept covers the delays at this frequency" causality="parameter" variability="fixed" initial="exact" unit="Hz" start="0.05"/>
-    <Float64 name="f_n_in" valueReference="15" description="Frequency to track (with track_frequency), &gt;= f_n_min; over each step the shaper&apos;s frequency moves linearly to it" causality="input" variability="continuous" unit="Hz" start="0.3153"/>
+    <Float64 name="f_n_min" valueReference="14" description="Lowest f_n_in accepted with track_frequency (&gt; 0): the input history kept covers the delays at this frequency" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.05"/>
+    <Float64 name="f_n_in" valueReference="15" description="Frequency to track (with track_frequency), &gt;= f_n_min; over each step the shaper&apos;s frequency moves linearly to it" causality="input" variability="continuous" declaredType="Hz" start="0.3153"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="6" dependencies="4"/>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{ba84ea22-ac1d-b527-6202-c050d9b6ce61}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{b5e0ecfe-8724-dc88-8d9e-bb79ad323a24}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="MotionProfile" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -15,6 +15,12 @@
       <BaseUnit s="1"/>
     </Unit>
   </UnitDefinitions>
+  <TypeDefinitions>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="s" unit="s"/>
+  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusDiscard" description="Steps that could not be completed (fmi3Discard)"/>
     <Category name="logStatusError" description="Errors: refused values, illegal call sequences, failed checks"/>
@@ -24,19 +30,19 @@
   <DefaultExperiment startTime="0" stopTime="30" stepSize="0.01"/>
   <ModelVariables>
     <Float64 name="time" valueReference="13" description="Simulation time" causality="independent" variability="continuous"/>
-    <Float64 name="X" valueReference="0" description="Target displacement of the x axis (girder) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" unit="m" start="8"/>
-    <Float64 name="Y" valueReference="1" description="Target displacement of the y axis (trolley) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" unit="m" start="4"/>
-    <Float64 name="v_max" valueReference="2" description="Cruise velocity of both axes (&gt; 0); a move too short to reach it is triangular" causality="parameter" variability="fixed" initial="exact" unit="m/s" min="0" start="0.525"/>
-    <Float64 name="a_max" valueReference="3" description="Acceleration and deceleration of both axes (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="0.105"/>
-    <Float64 name="t_start" valueReference="4" description="Time at which both axes start moving" causality="parameter" variability="fixed" initial="exact" unit="s" start="0"/>
-    <Float64 name="x_ref" valueReference="5" description="Position reference, x axis: 0 before t_start, X from the end of its move" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y_ref" valueReference="6" description="Position reference, y axis: 0 before t_start, Y from the end of its move" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="v_x_ref" valueReference="7" description="Velocity reference, x axis: the derivative of x_ref" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="v_y_ref" valueReference="8" description="Velocity reference, y axis: the derivative of y_ref" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="a_x_ref" valueReference="9" description="Acceleration reference, x axis: +-a_max or 0; at a corner the value of the segment that starts there" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="a_y_ref" valueReference="10" description="Acceleration reference, y axis: +-a_max or 0; at a corner the value of the segment that starts there" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
+    <Float64 name="X" valueReference="0" description="Target displacement of the x axis (girder) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="8"/>
+    <Float64 name="Y" valueReference="1" description="Target displacement of the y axis (trolley) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="4"/>
+    <Float64 name="v_max" valueReference="2" description="Cruise velocity of both axes (&gt; 0); a move too short to reach it is triangular" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" min="0" start="0.525"/>
+    <Float64 name="a_max" valueReference="3" description="Acceleration and deceleration of both axes (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="0.105"/>
+    <Float64 name="t_start" valueReference="4" description="Time at which both axes start moving" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="0"/>
+    <Float64 name="x_ref" valueReference="5" description="Position reference, x axis: 0 before t_start, X from the end of its move" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="y_ref" valueReference="6" description="Position reference, y axis: 0 before t_start, Y from the end of its move" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="v_x_ref" valueReference="7" description="Velocity reference, x axis: the derivative of x_ref" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="v_y_ref" valueReference="8" description="Velocity reference, y axis: the derivative of y_ref" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="a_x_ref" valueReference="9" description="Acceleration reference, x axis: +-a_max or 0; at a corner the value of the segment that starts there" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="a_y_ref" valueReference="10" description="Acceleration reference, y axis: +-a_max or 0; at a corner the value of the segment that starts there" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
     <Boolean name="done" valueReference="11" description="True once both axes are at rest at their targets" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="duration" valueReference="12" description="Duration of the move: time from t_start until both axes have finished" causality="calculatedParameter" variability="fixed" initial="calculated" unit="s"/>
+    <Float64 name="duration" valueReference="12" description="Duration of the move: time from t_start until both axes have finished" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="s"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5" dependencies=""/>

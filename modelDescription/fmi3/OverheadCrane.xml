@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{22236389-278f-5270-4fe7-00e25087ed76}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{49f0ae23-59f3-24f1-19db-a8eb05561174}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -42,6 +42,18 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
+    <Float64Type name="kg" unit="kg"/>
+    <Float64Type name="m" unit="m"/>
+    <Float64Type name="m/s2" unit="m/s2"/>
+    <Float64Type name="N/m" unit="N/m"/>
+    <Float64Type name="N.s/m" unit="N.s/m"/>
+    <Float64Type name="N" unit="N"/>
+    <Float64Type name="rad (deg)" unit="rad" displayUnit="deg"/>
+    <Float64Type name="s" unit="s"/>
+    <Float64Type name="m/s" unit="m/s"/>
+    <Float64Type name="rad/s (deg/s)" unit="rad/s" displayUnit="deg/s"/>
+    <Float64Type name="J" unit="J"/>
+    <Float64Type name="Hz" unit="Hz"/>
     <EnumerationType name="DriveMode">
       <Item name="position" value="1" description="PD position loop per axis, f = K_p (r - x) - K_d v, following x_ref and y_ref; saturated at f_max"/>
       <Item name="force" value="2" description="The inputs f_x and f_y are the drive forces; saturated at f_max"/>
@@ -62,50 +74,50 @@
   <ModelVariables>
     <Float64 name="time" valueReference="45" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="mode" valueReference="0" description="Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)" causality="parameter" variability="fixed" initial="exact" declaredType="DriveMode" start="1"/>
-    <Float64 name="M_x" valueReference="1" description="Mass moving along x (girder), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="10000"/>
-    <Float64 name="M_y" valueReference="2" description="Mass moving along y (trolley), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="2000"/>
-    <Float64 name="m" valueReference="3" description="Payload mass, a point mass (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0" start="7000"/>
-    <Float64 name="l" valueReference="4" description="Initial rope length, rigid and massless, in [l_min, l_max]; hoisting (l_dot) changes it" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="2.5"/>
-    <Float64 name="g" valueReference="5" description="Gravitational acceleration (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="m/s2" min="0" start="9.81"/>
-    <Float64 name="K_p_x" valueReference="6" description="Position gain of the x drive (&gt;= 0); default (M_x + m) w_c^2 with w_c = 5 sqrt(g/l)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" start="1667700"/>
-    <Float64 name="K_d_x" valueReference="7" description="Velocity gain of the x drive (&gt;= 0); default 2 0.7 (M_x + m) w_c" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="235728.157"/>
-    <Float64 name="K_p_y" valueReference="8" description="Position gain of the y drive (&gt;= 0); default (M_y + m) w_c^2 with w_c = 5 sqrt(g/l)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="0" start="882900"/>
-    <Float64 name="K_d_y" valueReference="9" description="Velocity gain of the y drive (&gt;= 0); default 2 0.7 (M_y + m) w_c" causality="parameter" variability="fixed" initial="exact" unit="N.s/m" min="0" start="124797.2596"/>
-    <Float64 name="f_max" valueReference="10" description="Limit on the magnitude of each axis&apos; drive force in position and force mode; 0 means no limit" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="0"/>
-    <Float64 name="x_0" valueReference="11" description="Initial girder position (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="y_0" valueReference="12" description="Initial trolley position (at rest)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
-    <Float64 name="theta_x_0" valueReference="13" description="Initial rope angle in the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
-    <Float64 name="theta_y_0" valueReference="14" description="Initial rope angle out of the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    <Float64 name="M_x" valueReference="1" description="Mass moving along x (girder), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="10000"/>
+    <Float64 name="M_y" valueReference="2" description="Mass moving along y (trolley), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="2000"/>
+    <Float64 name="m" valueReference="3" description="Payload mass, a point mass (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="7000"/>
+    <Float64 name="l" valueReference="4" description="Initial rope length, rigid and massless, in [l_min, l_max]; hoisting (l_dot) changes it" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="2.5"/>
+    <Float64 name="g" valueReference="5" description="Gravitational acceleration (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="m/s2" min="0" start="9.81"/>
+    <Float64 name="K_p_x" valueReference="6" description="Position gain of the x drive (&gt;= 0); default (M_x + m) w_c^2 with w_c = 5 sqrt(g/l)" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" min="0" start="1667700"/>
+    <Float64 name="K_d_x" valueReference="7" description="Velocity gain of the x drive (&gt;= 0); default 2 0.7 (M_x + m) w_c" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" min="0" start="235728.157"/>
+    <Float64 name="K_p_y" valueReference="8" description="Position gain of the y drive (&gt;= 0); default (M_y + m) w_c^2 with w_c = 5 sqrt(g/l)" causality="parameter" variability="fixed" initial="exact" declaredType="N/m" min="0" start="882900"/>
+    <Float64 name="K_d_y" valueReference="9" description="Velocity gain of the y drive (&gt;= 0); default 2 0.7 (M_y + m) w_c" causality="parameter" variability="fixed" initial="exact" declaredType="N.s/m" min="0" start="124797.2596"/>
+    <Float64 name="f_max" valueReference="10" description="Limit on the magnitude of each axis&apos; drive force in position and force mode; 0 means no limit" causality="parameter" variability="fixed" initial="exact" declaredType="N" min="0" start="0"/>
+    <Float64 name="x_0" valueReference="11" description="Initial girder position (at rest)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0"/>
+    <Float64 name="y_0" valueReference="12" description="Initial trolley position (at rest)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0"/>
+    <Float64 name="theta_x_0" valueReference="13" description="Initial rope angle in the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" declaredType="rad (deg)" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
+    <Float64 name="theta_y_0" valueReference="14" description="Initial rope angle out of the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" declaredType="rad (deg)" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
     <Enumeration name="solver" valueReference="15" description="Integrator: RK4 (fixed step h_int) or DormandPrince (adaptive, rtol and atol)" causality="parameter" variability="fixed" initial="exact" declaredType="Solver" start="2"/>
-    <Float64 name="h_int" valueReference="16" description="Internal step of RK4 (&gt; 0)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.001"/>
+    <Float64 name="h_int" valueReference="16" description="Internal step of RK4 (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.001"/>
     <Float64 name="rtol" valueReference="17" description="Relative tolerance of DormandPrince (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.00000001"/>
     <Float64 name="atol" valueReference="18" description="Absolute tolerance of DormandPrince, in the SI unit of each state (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.0000000001"/>
-    <Float64 name="x_ref" valueReference="19" description="Girder position reference (position mode)" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="y_ref" valueReference="20" description="Trolley position reference (position mode)" causality="input" variability="continuous" unit="m" start="0"/>
-    <Float64 name="f_x" valueReference="21" description="Girder drive force (force mode)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="f_y" valueReference="22" description="Trolley drive force (force mode)" causality="input" variability="continuous" unit="N" start="0"/>
-    <Float64 name="a_x" valueReference="23" description="Girder acceleration (kinematic mode)" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="a_y" valueReference="24" description="Trolley acceleration (kinematic mode)" causality="input" variability="continuous" unit="m/s2" start="0"/>
-    <Float64 name="x" valueReference="25" description="Girder position" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y" valueReference="26" description="Trolley position" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="v_x" valueReference="27" description="Girder velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="v_y" valueReference="28" description="Trolley velocity" causality="output" variability="continuous" initial="calculated" unit="m/s"/>
-    <Float64 name="theta_x" valueReference="29" description="Rope angle in the x-z plane" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="theta_y" valueReference="30" description="Rope angle out of the x-z plane" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
-    <Float64 name="omega_x" valueReference="31" description="Rate of the rope angle theta_x" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s"/>
-    <Float64 name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y)" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y), below the suspension point" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="F_x" valueReference="36" description="Drive force on the girder: after saturation (position, force mode) or the force that realises a_x (kinematic mode)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="F_y" valueReference="37" description="Drive force on the trolley: after saturation (position, force mode) or the force that realises a_y (kinematic mode)" causality="output" variability="continuous" initial="calculated" unit="N"/>
-    <Float64 name="E" valueReference="38" description="Total mechanical energy T + V, zero potential at the suspension height; the winch adds -T_rope l_dot to dE/dt" causality="output" variability="continuous" initial="calculated" unit="J"/>
-    <Float64 name="l_dot" valueReference="39" description="Rope speed, positive while the rope pays out (lengthens); the rope length is l plus its integral, within [l_min, l_max]" causality="input" variability="continuous" unit="m/s" start="0"/>
-    <Float64 name="l_min" valueReference="40" description="Shortest rope hoisting may reach (&gt; 0, &lt;= l); a step that would go below it is refused" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="0.5"/>
-    <Float64 name="l_max" valueReference="41" description="Longest rope hoisting may reach (&gt;= l); a step that would go beyond it is refused" causality="parameter" variability="fixed" initial="exact" unit="m" min="0" start="20"/>
-    <Float64 name="l_rope" valueReference="42" description="Current rope length" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="f_pendulum" valueReference="43" description="Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" unit="Hz"/>
-    <Float64 name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest, m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated" unit="N"/>
+    <Float64 name="x_ref" valueReference="19" description="Girder position reference (position mode)" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="y_ref" valueReference="20" description="Trolley position reference (position mode)" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="f_x" valueReference="21" description="Girder drive force (force mode)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="f_y" valueReference="22" description="Trolley drive force (force mode)" causality="input" variability="continuous" declaredType="N" start="0"/>
+    <Float64 name="a_x" valueReference="23" description="Girder acceleration (kinematic mode)" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="a_y" valueReference="24" description="Trolley acceleration (kinematic mode)" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="x" valueReference="25" description="Girder position" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="y" valueReference="26" description="Trolley position" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="v_x" valueReference="27" description="Girder velocity" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="v_y" valueReference="28" description="Trolley velocity" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="theta_x" valueReference="29" description="Rope angle in the x-z plane" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
+    <Float64 name="theta_y" valueReference="30" description="Rope angle out of the x-z plane" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
+    <Float64 name="omega_x" valueReference="31" description="Rate of the rope angle theta_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
+    <Float64 name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
+    <Float64 name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y), below the suspension point" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="F_x" valueReference="36" description="Drive force on the girder: after saturation (position, force mode) or the force that realises a_x (kinematic mode)" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="F_y" valueReference="37" description="Drive force on the trolley: after saturation (position, force mode) or the force that realises a_y (kinematic mode)" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="E" valueReference="38" description="Total mechanical energy T + V, zero potential at the suspension height; the winch adds -T_rope l_dot to dE/dt" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
+    <Float64 name="l_dot" valueReference="39" description="Rope speed, positive while the rope pays out (lengthens); the rope length is l plus its integral, within [l_min, l_max]" causality="input" variability="continuous" declaredType="m/s" start="0"/>
+    <Float64 name="l_min" valueReference="40" description="Shortest rope hoisting may reach (&gt; 0, &lt;= l); a step that would go below it is refused" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="0.5"/>
+    <Float64 name="l_max" valueReference="41" description="Longest rope hoisting may reach (&gt;= l); a step that would go beyond it is refused" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="20"/>
+    <Float64 name="l_rope" valueReference="42" description="Current rope length" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="f_pendulum" valueReference="43" description="Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
+    <Float64 name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest, m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="25" dependencies=""/>

@@ -7,7 +7,10 @@
 //! reference after the table's); the instantiation token in place of the GUID (a hash of this
 //! description, as the GUID is of the 2.0 one); typed variable elements (`Float64`,
 //! `Int32`, `Boolean`, `Enumeration`, whose values are Int64 in the API);
-//! `EnumerationType` declarations; `ModelStructure` entries that name value references;
+//! `EnumerationType` declarations, and a `Float64Type` per unit (and display unit) that
+//! the variables name as their `declaredType` (the `fmi` crate's FMI 3.0 parser takes
+//! units only so, and the Reference FMUs write them so); `ModelStructure` entries that
+//! name value references;
 //! and the co-simulation capabilities: no event mode, no intermediate update, no early
 //! return, no input derivatives.
 
@@ -71,11 +74,64 @@ fn co_simulation(w: &mut Xml, interface: &Interface) {
     );
 }
 
+/// A `Float64Type` of a unit and display unit that Real variables use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct FloatType {
+    unit: &'static str,
+    display_unit: Option<&'static str>,
+}
+
+impl FloatType {
+    /// The type of a Real variable with a unit.
+    fn of(kind: &Kind) -> Option<FloatType> {
+        match *kind {
+            Kind::Real {
+                unit: Some(unit),
+                display_unit,
+                ..
+            } => Some(FloatType {
+                unit: unit.name,
+                display_unit,
+            }),
+            _ => None,
+        }
+    }
+
+    /// Its name: the unit, and the display unit in brackets where there is one.
+    fn name(self) -> String {
+        match self.display_unit {
+            Some(display) => format!("{} ({display})", self.unit),
+            None => self.unit.to_string(),
+        }
+    }
+}
+
+/// The float types the variables use, each once, in order of first use.
+fn float_types(interface: &Interface) -> Vec<FloatType> {
+    let mut types: Vec<FloatType> = Vec::new();
+    for t in interface
+        .variables
+        .iter()
+        .filter_map(|v| FloatType::of(&v.kind))
+    {
+        if !types.contains(&t) {
+            types.push(t);
+        }
+    }
+    types
+}
+
 fn type_definitions(w: &mut Xml, interface: &Interface) {
-    if interface.enumerations.is_empty() {
+    let floats = float_types(interface);
+    if interface.enumerations.is_empty() && floats.is_empty() {
         return;
     }
     element(w, "TypeDefinitions", &[], |w| {
+        for t in floats {
+            let mut a = vec![attr("name", t.name()), attr("unit", t.unit)];
+            push_opt(&mut a, "displayUnit", t.display_unit);
+            empty(w, "Float64Type", &a);
+        }
         for e in interface.enumerations {
             element(w, "EnumerationType", &[attr("name", e.name)], |w| {
                 for (k, item) in e.items.iter().enumerate() {
@@ -126,14 +182,13 @@ fn variable(w: &mut Xml, v: &Variable) {
     }
     let element_name = match v.kind {
         Kind::Real {
-            start,
-            unit,
-            display_unit,
-            min,
-            max,
+            start, min, max, ..
         } => {
-            push_opt(&mut a, "unit", unit.map(|u| u.name));
-            push_opt(&mut a, "displayUnit", display_unit);
+            push_opt(
+                &mut a,
+                "declaredType",
+                FloatType::of(&v.kind).map(FloatType::name),
+            );
             push_opt(&mut a, "min", min);
             push_opt(&mut a, "max", max);
             push_opt(&mut a, "start", start);

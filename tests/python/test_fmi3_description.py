@@ -13,7 +13,16 @@ from conftest import ROOT
 FMUS = ["InputShaper", "OverheadCrane", "MotionProfile"]
 # FMI 2.0 type -> FMI 3.0 type of the same variable.
 TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "Enumeration": "Enumeration"}
-SAME = ["name", "valueReference", "causality", "variability", "initial", "start", "unit", "min", "max", "description"]
+SAME = ["name", "valueReference", "causality", "variability", "initial", "start", "min", "max", "description"]
+
+
+def effective(v, attribute):
+    """A variable's unit or display unit: its own, or its declared type's (FMI 3.0 writes
+    units on Float64Type declarations)."""
+    own = getattr(v, attribute)
+    if own is None and v.declaredType is not None:
+        own = getattr(v.declaredType, attribute, None)
+    return getattr(own, "name", own)
 
 
 def descriptions(name):
@@ -49,8 +58,8 @@ def test_fmi3_and_fmi2_describe_the_same_variables(name):
         assert TYPES[v2.type] == v3.type, v2.name
         for attribute in SAME:
             assert getattr(v2, attribute) == getattr(v3, attribute), (v2.name, attribute)
-        display = [getattr(v.displayUnit, "name", v.displayUnit) for v in (v2, v3)]
-        assert display[0] == display[1], v2.name
+        for attribute in ("unit", "displayUnit"):
+            assert effective(v2, attribute) == effective(v3, attribute), (v2.name, attribute)
         if v2.type == "Enumeration":
             items2 = [(i.name, i.value, i.description) for i in v2.declaredType.items]
             items3 = [(i.name, i.value, i.description) for i in v3.declaredType.items]
