@@ -1,0 +1,329 @@
+"""The FMI 3.0 FMUs (target/fmu/fmi3/): the archive and its three platforms, the exported
+functions and imported DLLs, fmpy's validate_fmu and simulate_fmu, an FMU3Slave master
+that runs the paper's cases and gets the FMI 2.0 FMUs' numbers bit for bit (one model
+code), and the FMI 3.0 co-simulation state machine through fmpy's raw function pointers."""
+
+import shutil
+import zipfile
+from ctypes import byref, c_bool, c_double, c_int32, c_size_t, c_uint32, c_void_p
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi3 import FMU3Slave
+from fmpy.validation import validate_fmu
+
+import paper
+from conftest import ROOT
+from test_artifacts import WINDOWS_10_SYSTEM_DLLS, elf_exports, pe_tables
+
+FMUS = ["InputShaper", "OverheadCrane", "MotionProfile"]
+FMI3_DIR = ROOT / "target" / "fmu" / "fmi3"
+PLATFORMS = {"x86_64-linux": "so", "x86_64-windows": "dll", "aarch64-linux": "so"}
+
+# The 75 functions of fmi3Functions.h (FMI 3.0): all exported, those not provided answer
+# fmi3Error (fmpy's FMU3Slave binds every one of them when it loads the library).
+FMI3_FUNCTIONS = {
+    "fmi3" + name
+    for name in """
+    GetVersion SetDebugLogging InstantiateModelExchange InstantiateCoSimulation
+    InstantiateScheduledExecution FreeInstance EnterInitializationMode
+    ExitInitializationMode EnterEventMode Terminate Reset
+    GetFloat32 GetFloat64 GetInt8 GetUInt8 GetInt16 GetUInt16 GetInt32 GetUInt32 GetInt64
+    GetUInt64 GetBoolean GetString GetBinary GetClock
+    SetFloat32 SetFloat64 SetInt8 SetUInt8 SetInt16 SetUInt16 SetInt32 SetUInt32 SetInt64
+    SetUInt64 SetBoolean SetString SetBinary SetClock
+    GetNumberOfVariableDependencies GetVariableDependencies
+    GetFMUState SetFMUState FreeFMUState SerializedFMUStateSize SerializeFMUState
+    DeserializeFMUState GetDirectionalDerivative GetAdjointDerivative
+    EnterConfigurationMode ExitConfigurationMode GetIntervalDecimal GetIntervalFraction
+    GetShiftDecimal GetShiftFraction SetIntervalDecimal SetIntervalFraction
+    SetShiftDecimal SetShiftFraction EvaluateDiscreteStates UpdateDiscreteStates
+    EnterContinuousTimeMode CompletedIntegratorStep SetTime SetContinuousStates
+    GetContinuousStateDerivatives GetEventIndicators GetContinuousStates
+    GetNominalsOfContinuousStates GetNumberOfEventIndicators GetNumberOfContinuousStates
+    EnterStepMode GetOutputDerivatives DoStep ActivateModelPartition
+    """.split()
+}
+OK, DISCARD, ERROR = 0, 2, 3
+
+
+def fmu3_path(name):
+    path = FMI3_DIR / f"{name}.fmu"
+    if not path.is_file():
+        pytest.fail(f"{path} is missing: build the FMUs first with scripts/build-fmus")
+    return path
+
+
+def library(name, platform):
+    return f"binaries/{platform}/{name}.{PLATFORMS[platform]}"
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_archive_holds_the_description_one_library_per_platform_and_the_documentation(name):
+    with zipfile.ZipFile(fmu3_path(name)) as z:
+        names = z.namelist()
+        libraries = [library(name, p) for p in PLATFORMS]
+        assert sorted(names) == sorted(["modelDescription.xml", *libraries, "documentation/index.html"])
+        assert z.read("modelDescription.xml") == (ROOT / "modelDescription" / "fmi3" / f"{name}.xml").read_bytes()
+        elf = {p: z.read(library(name, p))[:20] for p in ("x86_64-linux", "aarch64-linux")}
+        documentation = z.read("documentation/index.html").decode()
+    # ELF shared objects (ET_DYN) for x86-64 (e_machine 62) and AArch64 (183).
+    for platform, machine in (("x86_64-linux", 62), ("aarch64-linux", 183)):
+        header = elf[platform]
+        assert header[:4] == b"\x7fELF" and header[4] == 2 and header[5] == 1
+        assert int.from_bytes(header[16:18], "little") == 3
+        assert int.from_bytes(header[18:20], "little") == machine, platform
+    assert "FMI 3.0 co-simulation FMU" in documentation
+    for platform in PLATFORMS:
+        assert f"<li>{platform}: <code>{library(name, platform)}</code></li>" in documentation
+
+
+def aarch64_exports(path):
+    listing = subprocess_run(["aarch64-linux-gnu-nm", "-D", "--defined-only", path])
+    return {line.split()[-1] for line in listing.splitlines() if line.strip()}
+
+
+def subprocess_run(command):
+    import subprocess
+
+    return subprocess.run(command, check=True, capture_output=True, text=True).stdout
+
+
+@pytest.mark.parametrize("platform", PLATFORMS)
+@pytest.mark.parametrize("name", FMUS)
+def test_library_exports_exactly_the_fmi3_functions(name, platform, tmp_path):
+    assert len(FMI3_FUNCTIONS) == 75
+    with zipfile.ZipFile(fmu3_path(name)) as z:
+        path = z.extract(library(name, platform), tmp_path)
+    exports = {
+        "x86_64-linux": elf_exports,
+        "aarch64-linux": aarch64_exports,
+        "x86_64-windows": lambda p: pe_tables(p)[0],
+    }[platform](path)
+    assert exports - FMI3_FUNCTIONS == set(), "exported beyond FMI 3.0"
+    assert FMI3_FUNCTIONS - exports == set(), "FMI 3.0 functions missing"
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_the_dll_needs_only_dlls_that_every_windows_10_has(name, tmp_path):
+    with zipfile.ZipFile(fmu3_path(name)) as z:
+        path = z.extract(library(name, "x86_64-windows"), tmp_path)
+    imports = pe_tables(path)[1]
+    assert "kernel32.dll" in imports
+    assert imports - WINDOWS_10_SYSTEM_DLLS == set()
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_fmpy_validates_and_simulates_the_fmi3_fmu(name):
+    assert validate_fmu(str(fmu3_path(name))) == []
+    result = simulate_fmu(str(fmu3_path(name)), stop_time=2.0, output_interval=0.01)
+    assert len(result) == 201 and np.all(np.isfinite(result["time"]))
+
+
+def test_fmpy_simulates_the_profile_to_its_closed_form():
+    # The paper's 8 m move rests at the target from 20.238 s on; at 5 s the acceleration
+    # phase ends at 0.5 a t^2 = 0.5 * 0.105 * 25 = 1.3125 m.
+    result = simulate_fmu(str(fmu3_path("MotionProfile")), stop_time=30.0, output_interval=0.01)
+    at_5 = result[np.argmin(np.abs(result["time"] - 5.0))]
+    assert abs(at_5["x_ref"] - 1.3125) < 1e-12
+    assert result[-1]["x_ref"] == 8.0 and result[-1]["y_ref"] == 4.0
+
+
+class Slave3:
+    """One FMI 3.0 instance through fmpy's FMU3Slave, set by variable name."""
+
+    def __init__(self, name, instance_name):
+        path = fmu3_path(name)
+        self.md = read_model_description(str(path))
+        self.directory = extract(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
+        self.slave = FMU3Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.directory,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=instance_name,
+        )
+        self.slave.instantiate()
+
+    def start(self, parameters):
+        self.slave.enterInitializationMode(startTime=0.0)
+        for name, value in parameters.items():
+            if self.types[name] == "Enumeration":
+                self.slave.setInt64([self.vr[name]], [value])
+            else:
+                self.slave.setFloat64([self.vr[name]], [value])
+        self.slave.exitInitializationMode()
+
+    def close(self):
+        self.slave.terminate()
+        self.slave.freeInstance()
+        shutil.rmtree(self.directory, ignore_errors=True)
+
+
+def simulate3(case):
+    """paper.simulate with the FMI 3.0 FMUs: the same Gauss-Seidel master and step."""
+    profile, shaper, crane = (Slave3(n, n.lower()) for n in ("MotionProfile", "InputShaper", "OverheadCrane"))
+    try:
+        profile.start({})
+        shaper.start({"shaper": paper.SHAPER_ITEMS[case.shaper], "f_n": paper.F_N_DESIGN})
+        crane.start({"mode": paper.DRIVES[case.drive], "l": case.l, "m": case.m})
+        kinematic = case.drive == "kinematic"
+        source = ["a_x_ref", "a_y_ref"] if kinematic else ["x_ref", "y_ref"]
+        sink = ["a_x", "a_y"] if kinematic else ["x_ref", "y_ref"]
+        p_out = [profile.vr[n] for n in source]
+        s_in, s_out = [shaper.vr["u_x"], shaper.vr["u_y"]], [shaper.vr["y_x"], shaper.vr["y_y"]]
+        c_in = [crane.vr[n] for n in sink]
+        c_out = [crane.vr[n] for n in ("theta_x", "theta_y", "x", "y")]
+        n = int(round(paper.STOP_TIME / paper.H))
+        time = np.arange(n + 1) * paper.H
+        reference, out = np.empty((n + 1, 2)), np.empty((n + 1, 4))
+        for k, t in enumerate(time):
+            shaper.slave.setFloat64(s_in, profile.slave.getFloat64(p_out))
+            y = shaper.slave.getFloat64(s_out)
+            crane.slave.setFloat64(c_in, y)
+            reference[k] = y
+            out[k] = crane.slave.getFloat64(c_out)
+            if k < n:
+                for s in (profile, shaper, crane):
+                    event, terminate, early, reached = s.slave.doStep(t, paper.H)
+                    assert not (event or terminate or early)
+        return time, reference, out
+    finally:
+        for s in (profile, shaper, crane):
+            s.close()
+
+
+@pytest.mark.parametrize(
+    "case",
+    [
+        paper.Case("ZV", "PD"),
+        paper.Case("EI", "PD", l=1.9),
+        paper.Case("ZVD", "kinematic"),
+        paper.Case("none", "kinematic", m=10500.0),
+    ],
+    ids=str,
+)
+def test_fmu3slave_runs_the_papers_cases_as_the_fmi2_fmus_do(case):
+    fmi2 = paper.simulate(case)
+    time, reference, out = simulate3(case)
+    # Bit for bit: the same model code behind both APIs.
+    assert np.array_equal(time, fmi2.time)
+    assert np.array_equal(reference, fmi2.reference)
+    assert np.array_equal(out[:, :2], fmi2.theta) and np.array_equal(out[:, 2:], fmi2.position)
+    assert np.max(np.abs(fmi2.theta)) > 1e-3  # the run swung: the comparison is not of zeros
+
+
+# ---- the FMI 3.0 state machine -------------------------------------------------------
+
+STATES = ["instantiated", "initialization mode", "step mode", "step failed", "terminated", "error"]
+ok, Di, Er = OK, DISCARD, ERROR
+H = 0.01
+
+# function (row) x state (column): FMI 3.0 section 4.3.4 for co-simulation without event
+# mode, with the choices of src/fmi3/state_machine.rs (fmi3Terminate also after an error,
+# as in FMI 2.0); the functions the model description declares absent return fmi3Error.
+#                                   inst init step fail term error
+TABLE = {
+    "fmi3SetDebugLogging":         (ok,  ok,  ok,  ok,  ok,  ok),
+    "fmi3EnterInitializationMode": (ok,  Er,  Er,  Er,  Er,  Er),
+    "fmi3ExitInitializationMode":  (Er,  ok,  Er,  Er,  Er,  Er),
+    "fmi3Terminate":               (Er,  Er,  ok,  ok,  Er,  ok),
+    "fmi3Reset":                   (ok,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetFloat64":              (Er,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetFloat32 n=0":          (Er,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetFloat32 n=1":          (Er,  Er,  Er,  Er,  Er,  Er),  # no Float32 variables
+    "fmi3SetFloat64":              (ok,  ok,  ok,  Er,  Er,  Er),
+    "fmi3GetFMUState":             (ok,  ok,  ok,  ok,  ok,  ok),
+    "fmi3SetFMUState":             (ok,  ok,  ok,  ok,  ok,  ok),
+    "fmi3SerializedFMUStateSize":  (ok,  ok,  ok,  ok,  ok,  ok),
+    "fmi3DoStep":                  (Er,  Er,  ok,  Er,  Er,  Er),
+    "fmi3EnterEventMode":          (Er,  Er,  Er,  Er,  Er,  Er),  # hasEventMode="false"
+    "fmi3EnterStepMode":           (Er,  Er,  Er,  Er,  Er,  Er),
+    "fmi3GetDirectionalDerivative":(Er,  Er,  Er,  Er,  Er,  Er),
+    "fmi3GetOutputDerivatives":    (Er,  Er,  Er,  Er,  Er,  Er),
+    "fmi3EnterContinuousTimeMode": (Er,  Er,  Er,  Er,  Er,  Er),  # model exchange
+}  # fmt: skip
+
+
+def enter(slave, state):
+    """Bring a fresh instance of `slave` (an OverheadCrane) into `state`."""
+    if state == "instantiated":
+        return
+    if state == "error":  # an illegal call: fmi3DoStep before initialization
+        with pytest.raises(FMICallException):
+            slave.slave.doStep(0.0, H)
+        return
+    slave.slave.enterInitializationMode(startTime=0.0)
+    if state == "initialization mode":
+        return
+    if state == "step failed":  # force mode with a huge force: the step overflows
+        slave.slave.setInt64([slave.vr["mode"]], [2])
+        slave.slave.setFloat64([slave.vr["f_x"]], [1e300])
+    slave.slave.exitInitializationMode()
+    if state == "step failed":
+        with pytest.raises(FMICallException) as e:
+            slave.slave.doStep(0.0, H)
+        assert e.value.status == DISCARD
+        return
+    slave.slave.doStep(0.0, H)
+    if state == "terminated":
+        slave.slave.terminate()
+
+
+def call(slave, function):
+    """The raw status of `function` with ordinary arguments."""
+    f = slave.slave._functions
+    c = slave.slave.component
+    theta, x_ref = c_uint32(slave.vr["theta_x"]), c_uint32(slave.vr["x_ref"])
+    value, flag = c_double(0.0), c_bool(False)
+    if function == "fmi3SetDebugLogging":
+        return f[function](c, False, 0, None)
+    if function == "fmi3EnterInitializationMode":
+        return f[function](c, False, 0.0, 0.0, False, 0.0)
+    if function in ("fmi3ExitInitializationMode", "fmi3Terminate", "fmi3Reset", "fmi3EnterEventMode",
+                    "fmi3EnterStepMode", "fmi3EnterContinuousTimeMode"):
+        return f[function](c)
+    if function == "fmi3GetFloat64":
+        return f[function](c, byref(theta), 1, byref(value), 1)
+    if function.startswith("fmi3GetFloat32"):
+        n = int(function[-1])
+        return f["fmi3GetFloat32"](c, byref(theta), n, None, n)
+    if function == "fmi3SetFloat64":
+        value.value = 0.5
+        return f[function](c, byref(x_ref), 1, byref(value), 1)
+    if function in ("fmi3GetFMUState", "fmi3SetFMUState", "fmi3SerializedFMUStateSize"):
+        state = c_void_p()
+        status = f["fmi3GetFMUState"](c, byref(state))
+        if function == "fmi3SetFMUState":
+            status = f[function](c, state)
+        elif function == "fmi3SerializedFMUStateSize":
+            size = c_size_t()
+            status = f[function](c, state, byref(size))
+        f["fmi3FreeFMUState"](c, byref(state))
+        return status
+    if function == "fmi3DoStep":
+        reached = c_double()
+        return f[function](c, 0.01, H, True, byref(flag), byref(flag), byref(flag), byref(reached))
+    if function == "fmi3GetDirectionalDerivative":
+        return f[function](c, byref(theta), 1, byref(x_ref), 1, byref(value), 1, byref(value), 1)
+    if function == "fmi3GetOutputDerivatives":
+        order = c_int32(1)
+        return f[function](c, byref(theta), 1, byref(order), byref(value), 1)
+    raise AssertionError(function)
+
+
+CELLS = [(function, state) for function in TABLE for state in STATES]
+
+
+@pytest.mark.parametrize("function,state", CELLS, ids=[f"{f}-{s}" for f, s in CELLS])
+def test_every_function_in_every_state_answers_as_the_table_says(function, state):
+    slave = Slave3("OverheadCrane", "table")
+    try:
+        enter(slave, state)
+        assert call(slave, function) == TABLE[function][STATES.index(state)]
+    finally:
+        slave.slave.freeInstance()
+        shutil.rmtree(slave.directory, ignore_errors=True)
