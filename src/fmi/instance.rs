@@ -487,6 +487,17 @@ impl<M: Model> Instance<M> {
             .collect::<Result<Vec<_>, _>>()?;
         let values = Values::from_parts(&template, slots, slopes)
             .ok_or_else(|| SnapshotError::Invalid("variable table mismatch".into()))?;
+        // Parameters and inputs as a master could have set them: a state edited or made
+        // by another tool must not carry a value the FMU would have refused.
+        for v in M::INTERFACE
+            .variables
+            .iter()
+            .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+        {
+            refusal::<M>(v, values.get(v.vr)).map_err(|why| {
+                SnapshotError::Invalid(format!("it holds a value that is not allowed: {why}"))
+            })?;
+        }
         let values_changed = read_bool(&mut r)?;
         let model = if read_bool(&mut r)? {
             let mut model = M::initialize(&values, start_time).map_err(|e| {
@@ -518,23 +529,28 @@ fn read_bool(r: &mut StateReader<'_>) -> Result<bool, SnapshotError> {
     }
 }
 
-/// The model's own checks first (they know the open intervals and say what is allowed),
-/// then those that the interface implies: finite Reals within min/max, Integers within
-/// min/max, enumeration items. A parameter is checked by [`Model::check_parameter`] on the
-/// start values with that one value changed; checks across several parameters happen at
-/// fmi2ExitInitializationMode.
+/// [`refusal`] as the error of the API function `name`.
 fn check_value<M: Model>(name: &str, v: &Variable, value: Value) -> CallResult {
+    refusal::<M>(v, value).map_err(|why| CallError::Error(format!("{name}: {why}")))
+}
+
+/// Why `value` is not allowed for `v`, naming the variable, the value and what is
+/// allowed. The model's own checks first (they know the open intervals and say what is
+/// allowed), then those that the interface implies: finite Reals within min/max, Integers
+/// within min/max, enumeration items. A parameter is checked by [`Model::check_parameter`]
+/// on the start values with that one value changed; checks across several parameters
+/// happen at ExitInitializationMode.
+fn refusal<M: Model>(v: &Variable, value: Value) -> Result<(), String> {
     if v.causality == Causality::Parameter {
         let mut trial = Values::start(M::INTERFACE);
         trial.set(v.vr, value);
-        M::check_parameter(&trial)
-            .map_err(|e| CallError::Error(format!("{name}: {}", e.message)))?;
+        M::check_parameter(&trial).map_err(|e| e.message)?;
     }
     let refuse = |shown: String, allowed: String| {
-        Err(CallError::Error(format!(
-            "{name}: {} = {shown} is not allowed: the allowed range is {allowed}",
+        Err(format!(
+            "{} = {shown} is not allowed: the allowed range is {allowed}",
             v.name
-        )))
+        ))
     };
     match (v.kind, value) {
         (Kind::Real { min, max, .. }, Value::Real(x)) => {
@@ -563,4 +579,67 @@ fn check_value<M: Model>(name: &str, v: &Variable, value: Value) -> CallResult {
         _ => {}
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::logging::Sink;
+    use crate::fmus::motion_profile::{vr, MotionProfile};
+    use crate::fmus::overhead_crane::{self, OverheadCrane};
+    use std::ffi::CStr;
+
+    #[derive(Debug)]
+    struct Silent;
+
+    impl Sink for Silent {
+        fn emit(&self, _: Status, _: &CStr, _: &CStr) {}
+    }
+
+    fn instance<M: Model>() -> Instance<M> {
+        Instance::new(
+            Logger::new(Box::new(Silent), false),
+            false,
+            "{token}".into(),
+        )
+    }
+
+    #[test]
+    fn a_state_whose_stored_parameter_breaks_its_range_is_refused_by_name() {
+        // v_max must be > 0; a state holding v_max = -1 (sealed with a correct checksum,
+        // as a tool that edits states would) is refused, before and after initialization.
+        let mut profile = instance::<MotionProfile>();
+        let mut snapshot = profile.snapshot();
+        snapshot.values.set(vr::V_MAX, Value::Real(-1.0));
+        let bytes = profile.serialize(&snapshot);
+        let message = profile.deserialize(&bytes).unwrap_err().to_string();
+        assert!(message.contains("v_max = -1"), "{message}");
+        profile.enter_initialization_mode().unwrap();
+        profile.exit_initialization_mode().unwrap();
+        let mut snapshot = profile.snapshot();
+        snapshot.values.set(vr::V_MAX, Value::Real(-1.0));
+        let bytes = profile.serialize(&snapshot);
+        assert!(profile
+            .deserialize(&bytes)
+            .unwrap_err()
+            .to_string()
+            .contains("v_max = -1"));
+        // The state as it was reads back.
+        let good = profile.serialize(&profile.snapshot());
+        assert!(profile.deserialize(&good).is_ok());
+    }
+
+    #[test]
+    fn a_state_with_an_enumeration_out_of_its_items_is_refused() {
+        let crane = instance::<OverheadCrane>();
+        let mut snapshot = crane.snapshot();
+        snapshot
+            .values
+            .set(overhead_crane::vr::MODE, Value::Integer(9));
+        let message = crane
+            .deserialize(&crane.serialize(&snapshot))
+            .unwrap_err()
+            .to_string();
+        assert!(message.contains("mode = 9 is not allowed"), "{message}");
+    }
 }
