@@ -1,6 +1,6 @@
 //! 64 instances of each FMU stepped at the same time from 8 threads give, bit for bit, the
-//! results of one instance run alone on the main thread. Imports the built FMUs with the
-//! `fmi` crate; needs `scripts/build-fmus` first.
+//! results of one instance run alone on the main thread, for the FMI 2.0 and the FMI 3.0
+//! FMUs. Imports the built FMUs with the `fmi` crate; needs `scripts/build-fmus` first.
 //!
 //! The `fmi` crate's `InstanceCS` holds the raw `fmi2Component` pointer and is therefore
 //! not `Send`, so no instance ever crosses a thread: the import (an unzipped directory
@@ -14,8 +14,6 @@
 #![allow(clippy::disallowed_methods)]
 
 use antisway::fmus::{input_shaper, motion_profile, overhead_crane};
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use std::sync::Barrier;
 
 const THREADS: usize = 8;
@@ -25,7 +23,7 @@ const H: f64 = 0.01;
 
 mod common;
 
-use common::import;
+use common::{Fmi2, Fmi3, Slave, Version};
 
 /// Compile-time check that sharing the import between threads is sound.
 fn assert_sync<T: Sync>(_: &T) {}
@@ -35,32 +33,27 @@ struct Case {
     name: &'static str,
     steps: usize,
     /// Parameters of variant `v`, set in initialization mode.
-    parameters: fn(&mut InstanceCS, usize),
+    parameters: fn(&mut dyn Slave, usize),
     /// One communication step of variant `v` from `t`: set inputs, read outputs, step;
     /// the recorded outputs as bits.
-    step: fn(&mut InstanceCS, usize, f64, &mut Vec<u64>),
+    step: fn(&mut dyn Slave, usize, f64, &mut Vec<u64>),
 }
 
-fn started(import: &Fmi2Import, case: &Case, v: usize) -> InstanceCS {
-    let mut instance = import
-        .instantiate_cs(&format!("{}-{v}", case.name), false, false)
-        .unwrap();
-    instance.setup_experiment(None, 0.0, None).unwrap();
-    instance.enter_initialization_mode().unwrap();
-    (case.parameters)(&mut instance, v);
-    instance.exit_initialization_mode().unwrap();
-    instance
+fn started<V: Version>(import: &V::Import, case: &Case, v: usize) -> V::Slave {
+    V::start(import, &format!("{}-{v}", case.name), &|i| {
+        (case.parameters)(i, v)
+    })
 }
 
-fn reals(instance: &mut InstanceCS, vrs: &[u32], out: &mut Vec<u64>) {
+fn reals(instance: &mut dyn Slave, vrs: &[u32], out: &mut Vec<u64>) {
     let mut values = vec![0.0; vrs.len()];
-    instance.get_real(vrs, &mut values).unwrap();
+    instance.get_reals(vrs, &mut values);
     out.extend(values.iter().map(|v| v.to_bits()));
 }
 
 /// Variant `v` alone on the calling thread.
-fn alone(import: &Fmi2Import, case: &Case, v: usize) -> Vec<u64> {
-    let mut instance = started(import, case, v);
+fn alone<V: Version>(import: &V::Import, case: &Case, v: usize) -> Vec<u64> {
+    let mut instance = started::<V>(import, case, v);
     let mut out = Vec::new();
     for k in 0..case.steps {
         (case.step)(&mut instance, v, k as f64 * H, &mut out);
@@ -70,7 +63,7 @@ fn alone(import: &Fmi2Import, case: &Case, v: usize) -> Vec<u64> {
 
 /// 8 threads of 8 instances each, all stepping at once; the records of each instance,
 /// with its variant, in thread order.
-fn together(import: &Fmi2Import, case: &Case) -> Vec<(usize, Vec<u64>)> {
+fn together<V: Version>(import: &V::Import, case: &Case) -> Vec<(usize, Vec<u64>)> {
     assert_sync(import);
     let start = Barrier::new(THREADS);
     std::thread::scope(|scope| {
@@ -80,8 +73,10 @@ fn together(import: &Fmi2Import, case: &Case) -> Vec<(usize, Vec<u64>)> {
                 scope.spawn(move || {
                     let variants: Vec<usize> =
                         (0..PER_THREAD).map(|j| (thread + j) % VARIANTS).collect();
-                    let mut instances: Vec<InstanceCS> =
-                        variants.iter().map(|&v| started(import, case, v)).collect();
+                    let mut instances: Vec<V::Slave> = variants
+                        .iter()
+                        .map(|&v| started::<V>(import, case, v))
+                        .collect();
                     let mut records = vec![Vec::new(); PER_THREAD];
                     // All 64 instances exist and are initialized before any steps.
                     start.wait();
@@ -102,10 +97,12 @@ fn together(import: &Fmi2Import, case: &Case) -> Vec<(usize, Vec<u64>)> {
     })
 }
 
-fn check(case: &Case) {
-    let import = import(case.name);
-    let reference: Vec<Vec<u64>> = (0..VARIANTS).map(|v| alone(&import, case, v)).collect();
-    let results = together(&import, case);
+fn check<V: Version>(case: &Case) {
+    let import = V::import(case.name);
+    let reference: Vec<Vec<u64>> = (0..VARIANTS)
+        .map(|v| alone::<V>(&import, case, v))
+        .collect();
+    let results = together::<V>(&import, case);
     assert_eq!(results.len(), THREADS * PER_THREAD);
     for (i, (v, record)) in results.iter().enumerate() {
         assert_eq!(record.len(), reference[*v].len());
@@ -124,60 +121,57 @@ fn check(case: &Case) {
     }
 }
 
-#[test]
-fn input_shaper_instances_are_independent() {
+fn input_shaper_case() -> Case {
     use input_shaper::vr;
-    check(&Case {
+    Case {
         name: "InputShaper",
         steps: 1_500,
         parameters: |instance, v| {
             // Every design (items 1..6), at design frequencies around the paper's.
             let item = 1 + (v % 6) as i32;
-            instance.set_integer(&[vr::SHAPER], &[item]).unwrap();
+            instance.set_items(&[vr::SHAPER], &[item]);
             let f_n = input_shaper::F_N_START * (1.0 + 0.05 * v as f64);
-            instance.set_real(&[vr::F_N], &[f_n]).unwrap();
+            instance.set_reals(&[vr::F_N], &[f_n]);
         },
         step: |instance, v, t, out| {
             let w = 0.7 * (1.0 + v as f64 / 8.0);
             let u = [(w * t).sin(), (0.4 * t).min(2.0) - 0.1 * v as f64];
-            instance.set_real(&[vr::U_X, vr::U_Y], &u).unwrap();
+            instance.set_reals(&[vr::U_X, vr::U_Y], &u);
             reals(instance, &[vr::Y_X, vr::Y_Y, vr::DURATION], out);
-            instance.do_step(t, H, true).unwrap();
+            instance.step(t, H);
         },
-    });
+    }
 }
 
-#[test]
-fn overhead_crane_instances_are_independent() {
+fn overhead_crane_case() -> Case {
     use overhead_crane::vr;
-    check(&Case {
+    Case {
         name: "OverheadCrane",
         steps: 1_000,
         parameters: |instance, v| {
             // Position mode (the default) with rope lengths 2.0 .. 2.7 m; even variants
             // keep the default Dormand-Prince, odd ones use RK4 with h_int = 2 ms.
             let l = 2.0 + 0.1 * v as f64;
-            instance.set_real(&[vr::L], &[l]).unwrap();
+            instance.set_reals(&[vr::L], &[l]);
             if v % 2 == 1 {
-                instance.set_integer(&[vr::SOLVER], &[1]).unwrap();
-                instance.set_real(&[vr::H_INT], &[2e-3]).unwrap();
+                instance.set_items(&[vr::SOLVER], &[1]);
+                instance.set_reals(&[vr::H_INT], &[2e-3]);
             }
         },
         step: |instance, v, t, out| {
             // A ramp to 4 m (x) and 2 m (y) at 0.5 and 0.25 m/s, scaled per variant.
             let s = 1.0 + v as f64 / 10.0;
             let r = [s * (0.5 * t).min(4.0), s * (0.25 * t).min(2.0)];
-            instance.set_real(&[vr::X_REF, vr::Y_REF], &r).unwrap();
-            instance.do_step(t, H, true).unwrap();
+            instance.set_reals(&[vr::X_REF, vr::Y_REF], &r);
+            instance.step(t, H);
             reals(instance, &(vr::X..=vr::E).collect::<Vec<_>>(), out);
         },
-    });
+    }
 }
 
-#[test]
-fn motion_profile_instances_are_independent() {
+fn motion_profile_case() -> Case {
     use motion_profile::vr;
-    check(&Case {
+    Case {
         name: "MotionProfile",
         steps: 2_500,
         parameters: |instance, v| {
@@ -190,7 +184,7 @@ fn motion_profile_instances_are_independent() {
                 0.1 * v,
             ];
             let vrs = [vr::X, vr::Y, vr::V_MAX, vr::A_MAX, vr::T_START];
-            instance.set_real(&vrs, &p).unwrap();
+            instance.set_reals(&vrs, &p);
         },
         step: |instance, _, t, out| {
             reals(
@@ -198,10 +192,28 @@ fn motion_profile_instances_are_independent() {
                 &(vr::X_REF..=vr::A_Y_REF).collect::<Vec<_>>(),
                 out,
             );
-            let mut done = [0];
-            instance.get_boolean(&[vr::DONE], &mut done).unwrap();
-            out.push(done[0] as u64);
-            instance.do_step(t, H, true).unwrap();
+            let mut done = [false];
+            instance.get_booleans(&[vr::DONE], &mut done);
+            out.push(u64::from(done[0]));
+            instance.step(t, H);
         },
-    });
+    }
+}
+
+#[test]
+fn input_shaper_instances_are_independent() {
+    check::<Fmi2>(&input_shaper_case());
+    check::<Fmi3>(&input_shaper_case());
+}
+
+#[test]
+fn overhead_crane_instances_are_independent() {
+    check::<Fmi2>(&overhead_crane_case());
+    check::<Fmi3>(&overhead_crane_case());
+}
+
+#[test]
+fn motion_profile_instances_are_independent() {
+    check::<Fmi2>(&motion_profile_case());
+    check::<Fmi3>(&motion_profile_case());
 }

@@ -7,46 +7,25 @@ use antisway::fmi::Model;
 use antisway::fmus::input_shaper::{vr, InputShaper};
 use fmi::fmi3::import::Fmi3Import;
 use fmi::fmi3::instance::InstanceCS;
-use fmi::fmi3::{CoSimulation, Common, Fmi3Model, GetSet};
+use fmi::fmi3::{Fmi3Model, GetSet};
 use fmi::traits::FmiImport;
 
 mod common;
 
-use common::import3;
+use common::{import3, Fmi3, Slave, Version};
 
 /// An initialized instance with the Float64 parameters `reals` and the Enumerations
-/// (Int64 in FMI 3.0) `items` set.
-fn started(import: &Fmi3Import, reals: &[(u32, f64)], items: &[(u32, i64)]) -> InstanceCS {
-    let mut instance = import
-        .instantiate_cs("rust-import", false, false, false, false, &[])
-        .unwrap();
-    instance.enter_initialization_mode(None, 0.0, None).unwrap();
-    for &(vr, value) in reals {
-        instance.set_float64(&[vr], &[value]).unwrap();
-    }
-    for &(vr, value) in items {
-        instance.set_int64(&[vr], &[value]).unwrap();
-    }
-    instance.exit_initialization_mode().unwrap();
-    instance
-}
-
-/// One whole step; the out-arguments say no event, no early return, no termination.
-fn step(instance: &mut InstanceCS, t: f64, h: f64) {
-    let (mut event, mut terminate, mut early, mut reached) = (true, true, true, f64::NAN);
-    instance
-        .do_step(
-            t,
-            h,
-            true,
-            &mut event,
-            &mut terminate,
-            &mut early,
-            &mut reached,
-        )
-        .unwrap();
-    assert!(!event && !terminate && !early);
-    assert_eq!(reached, t + h);
+/// (Int64 in FMI 3.0) `items` set; its steps (`Slave::step`) check the out-arguments of
+/// fmi3DoStep: no event, no early return, no termination, the whole step.
+fn started(import: &Fmi3Import, reals: &[(u32, f64)], items: &[(u32, i32)]) -> InstanceCS {
+    Fmi3::start(import, "rust-import", &|i| {
+        for &(vr, value) in reals {
+            i.set_reals(&[vr], &[value]);
+        }
+        for &(vr, item) in items {
+            i.set_items(&[vr], &[item]);
+        }
+    })
 }
 
 #[test]
@@ -74,7 +53,7 @@ fn zv_step_response_through_the_fmi3_c_abi() {
         instance.get_float64(&[vr::Y_X, time_vr], &mut y).unwrap();
         let expected = if t < 1.0 - 1e-9 { 0.5 } else { 1.0 };
         assert_eq!(y, [expected, t], "t = {t}");
-        step(&mut instance, t, h);
+        instance.step(t, h);
         t += h;
     }
 }
@@ -111,7 +90,7 @@ fn motion_profile_through_the_fmi3_c_abi_follows_the_closed_form() {
             instance.get_float64(&[vr::X_REF], &mut x).unwrap();
             assert!((x[0] - 1.3125).abs() < 1e-12, "x_ref(5 s) = {}", x[0]);
         }
-        step(&mut instance, t, 0.01);
+        instance.step(t, 0.01);
         t += 0.01;
     }
     instance.get_float64(&[vr::X_REF], &mut x).unwrap();
@@ -126,7 +105,7 @@ fn crane_through_the_fmi3_c_abi_swings_with_the_pendulum_period() {
     let import = import3("OverheadCrane");
     let mut instance = started(&import, &[(vr::THETA_X_0, 0.01)], &[(vr::MODE, 3)]);
     let half_period = std::f64::consts::PI * (2.5f64 / 9.81).sqrt();
-    step(&mut instance, 0.0, half_period);
+    instance.step(0.0, half_period);
     let mut theta = [0.0];
     instance.get_float64(&[vr::THETA_X], &mut theta).unwrap();
     assert!((theta[0] + 0.01).abs() < 1e-6, "theta_x = {}", theta[0]);

@@ -19,8 +19,6 @@ use antisway::fmi::{Causality, Interface, Kind, Model};
 use antisway::fmus::input_shaper::{self, InputShaper};
 use antisway::fmus::motion_profile::{self, MotionProfile};
 use antisway::fmus::overhead_crane::{self, OverheadCrane};
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi3::import::Fmi3Import;
 use fmi::traits::FmiImport;
 use fmi_sys::fmi2 as c;
 use std::ffi::CString;
@@ -28,6 +26,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 mod common;
+
+use common::{Fmi2, Fmi3, Slave, Version};
 
 /// The FMI 2.0 platform this test binary runs on, if FMI 2.0 names one.
 const FMI2_PLATFORM: Option<&str> = if cfg!(target_arch = "aarch64") {
@@ -108,140 +108,6 @@ fn every_platform_and_version_computes_the_reference_records_bit_for_bit() {
     }
 }
 
-// ---- the two importers ---------------------------------------------------------------
-
-/// A co-simulation slave as the paper's master uses it.
-trait Slave {
-    fn set(&mut self, vrs: &[u32], values: &[f64]);
-    fn get(&mut self, vrs: &[u32], values: &mut [f64]);
-    fn step(&mut self, t: f64, h: f64);
-}
-
-/// One FMI version of the `fmi` crate: importing a built FMU and starting an instance.
-trait Version {
-    type Import;
-    type Slave: Slave;
-    fn import(name: &str) -> Self::Import;
-    /// An instance with the Real parameters `reals` and the Enumerations `items` set,
-    /// initialized at t = 0.
-    fn start(
-        import: &Self::Import,
-        name: &str,
-        reals: &[(u32, f64)],
-        items: &[(u32, i32)],
-    ) -> Self::Slave;
-}
-
-struct Fmi2;
-struct Fmi3;
-
-impl Slave for fmi::fmi2::instance::InstanceCS {
-    fn set(&mut self, vrs: &[u32], values: &[f64]) {
-        use fmi::fmi2::instance::Common;
-        self.set_real(vrs, values).ok().unwrap();
-    }
-    fn get(&mut self, vrs: &[u32], values: &mut [f64]) {
-        use fmi::fmi2::instance::Common;
-        self.get_real(vrs, values).ok().unwrap();
-    }
-    fn step(&mut self, t: f64, h: f64) {
-        use fmi::fmi2::instance::CoSimulation;
-        self.do_step(t, h, true).ok().unwrap();
-    }
-}
-
-impl Version for Fmi2 {
-    type Import = Fmi2Import;
-    type Slave = fmi::fmi2::instance::InstanceCS;
-    fn import(name: &str) -> Fmi2Import {
-        common::import(name)
-    }
-    fn start(
-        import: &Fmi2Import,
-        name: &str,
-        reals: &[(u32, f64)],
-        items: &[(u32, i32)],
-    ) -> Self::Slave {
-        use fmi::fmi2::instance::Common;
-        let mut instance = import.instantiate_cs(name, false, false).unwrap();
-        instance.setup_experiment(None, 0.0, None).unwrap();
-        instance.enter_initialization_mode().unwrap();
-        for &(vr, value) in reals {
-            instance.set_real(&[vr], &[value]).ok().unwrap();
-        }
-        for &(vr, value) in items {
-            instance.set_integer(&[vr], &[value]).ok().unwrap();
-        }
-        instance.exit_initialization_mode().ok().unwrap();
-        instance
-    }
-}
-
-impl Slave for fmi::fmi3::instance::InstanceCS {
-    fn set(&mut self, vrs: &[u32], values: &[f64]) {
-        use fmi::fmi3::GetSet;
-        self.set_float64(vrs, values).ok().unwrap();
-    }
-    fn get(&mut self, vrs: &[u32], values: &mut [f64]) {
-        use fmi::fmi3::GetSet;
-        self.get_float64(vrs, values).ok().unwrap();
-    }
-    fn step(&mut self, t: f64, h: f64) {
-        use fmi::fmi3::CoSimulation;
-        let (mut event, mut terminate, mut early) = (true, true, true);
-        let mut reached = f64::NAN;
-        self.do_step(
-            t,
-            h,
-            true,
-            &mut event,
-            &mut terminate,
-            &mut early,
-            &mut reached,
-        )
-        .ok()
-        .unwrap();
-        // No event mode, no request to terminate, no early return: the whole step.
-        assert!(
-            !event && !terminate && !early && reached == t + h,
-            "{t} + {h}: {reached}"
-        );
-    }
-}
-
-impl Version for Fmi3 {
-    type Import = Fmi3Import;
-    type Slave = fmi::fmi3::instance::InstanceCS;
-    fn import(name: &str) -> Fmi3Import {
-        common::import3(name)
-    }
-    fn start(
-        import: &Fmi3Import,
-        name: &str,
-        reals: &[(u32, f64)],
-        items: &[(u32, i32)],
-    ) -> Self::Slave {
-        use fmi::fmi3::Fmi3Model;
-        use fmi::fmi3::{Common, GetSet};
-        let mut instance = import
-            .instantiate_cs(name, false, false, false, false, &[])
-            .unwrap();
-        instance
-            .enter_initialization_mode(None, 0.0, None)
-            .ok()
-            .unwrap();
-        for &(vr, value) in reals {
-            instance.set_float64(&[vr], &[value]).ok().unwrap();
-        }
-        for &(vr, value) in items {
-            // FMI 3.0 gives Enumerations Int64 values.
-            instance.set_int64(&[vr], &[i64::from(value)]).ok().unwrap();
-        }
-        instance.exit_initialization_mode().ok().unwrap();
-        instance
-    }
-}
-
 // ---- the paper's cases -------------------------------------------------------------
 
 /// The nominal rope the shaper is designed for, and its pendulum frequency.
@@ -313,19 +179,15 @@ fn paper_cases<V: Version>(record: &mut String) {
         use input_shaper::vr as s;
         use motion_profile::vr as p;
         use overhead_crane::vr as k;
-        let mut profile = V::start(&profile_fmu, "profile", &[], &[]);
-        let mut shaper = V::start(
-            &shaper_fmu,
-            "shaper",
-            &[(s::F_N, f_n)],
-            &[(s::SHAPER, case.shaper.1)],
-        );
-        let mut crane = V::start(
-            &crane_fmu,
-            "crane",
-            &[(k::L, case.l), (k::M, case.m)],
-            &[(k::MODE, case.drive.1)],
-        );
+        let mut profile = V::start(&profile_fmu, "profile", &|_| {});
+        let mut shaper = V::start(&shaper_fmu, "shaper", &|i| {
+            i.set_reals(&[s::F_N], &[f_n]);
+            i.set_items(&[s::SHAPER], &[case.shaper.1]);
+        });
+        let mut crane = V::start(&crane_fmu, "crane", &|i| {
+            i.set_reals(&[k::L, k::M], &[case.l, case.m]);
+            i.set_items(&[k::MODE], &[case.drive.1]);
+        });
         let kinematic = case.drive.0 == "kinematic";
         let source = if kinematic {
             [p::A_X_REF, p::A_Y_REF]
@@ -346,11 +208,11 @@ fn paper_cases<V: Version>(record: &mut String) {
         let (mut u, mut y, mut out) = ([0.0; 2], [0.0; 2], [0.0; 4]);
         for step in 0..=steps {
             let t = step as f64 * h;
-            profile.get(&source, &mut u);
-            shaper.set(&[s::U_X, s::U_Y], &u);
-            shaper.get(&[s::Y_X, s::Y_Y], &mut y);
-            crane.set(&sink, &y);
-            crane.get(&[k::THETA_X, k::THETA_Y, k::X, k::Y], &mut out);
+            profile.get_reals(&source, &mut u);
+            shaper.set_reals(&[s::U_X, s::U_Y], &u);
+            shaper.get_reals(&[s::Y_X, s::Y_Y], &mut y);
+            crane.set_reals(&sink, &y);
+            crane.get_reals(&[k::THETA_X, k::THETA_Y, k::X, k::Y], &mut out);
             hash = u.iter().chain(&y).chain(&out).fold(hash, |h, &v| fnv(h, v));
             if step % 100 == 0 || step == steps {
                 let bits: Vec<String> = y

@@ -10,9 +10,12 @@ use antisway::fmi::{Model, ValueReference};
 use antisway::fmi2::ffi;
 use antisway::fmi2::guid;
 use antisway::fmi2::sys::*;
+use antisway::fmi3::ffi as ffi3;
+use antisway::fmi3::sys::*;
 use std::collections::BTreeMap;
 use std::ffi::CString;
 use std::marker::PhantomData;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 
 extern "C" {
@@ -153,6 +156,97 @@ pub fn expect(call: &str, s: fmi2Status, expected: fmi2Status) {
         status_name(s),
         status_name(expected)
     );
+}
+
+/// Messages logged through the FMI 3.0 logger below.
+static FMI3_MESSAGES: AtomicU64 = AtomicU64::new(0);
+
+/// The FMI 3.0 logger callback: counts the message (FMI 3.0 messages are plain text).
+extern "C" fn fmi3_logger(
+    _environment: fmi3InstanceEnvironment,
+    _status: fmi3Status,
+    _category: fmi3String,
+    _message: fmi3String,
+) {
+    FMI3_MESSAGES.fetch_add(1, Ordering::Relaxed);
+}
+
+/// How many messages the FMI 3.0 instances have logged so far in this process.
+pub fn messages3() -> u64 {
+    FMI3_MESSAGES.load(Ordering::Relaxed)
+}
+
+/// The FMI 3.0 instantiation token of `M`, computed once (as [`model_guid`]).
+pub fn model_token<M: Model>() -> &'static str {
+    static TOKENS: Mutex<BTreeMap<&'static str, &'static str>> = Mutex::new(BTreeMap::new());
+    let mut tokens = TOKENS.lock().unwrap();
+    tokens
+        .entry(M::INTERFACE.model_identifier)
+        .or_insert_with(|| antisway::fmi3::instantiation_token(M::INTERFACE).leak())
+}
+
+/// A live FMI 3.0 co-simulation instance of model `M`, freed on drop.
+pub struct Fmu3<M: Model> {
+    c: fmi3Instance,
+    model: PhantomData<M>,
+}
+
+impl<M: Model> Fmu3<M> {
+    /// A new instance with the right token and the counting logger.
+    pub fn new() -> Self {
+        let name = CString::new("fuzz3").unwrap();
+        let token = CString::new(model_token::<M>()).unwrap();
+        // SAFETY: both strings are live and NUL-terminated; the logger is a valid
+        // callback for the whole process.
+        let c = unsafe {
+            ffi3::instantiate_co_simulation::<M>(
+                name.as_ptr(),
+                token.as_ptr(),
+                false,
+                false,
+                std::ptr::null_mut(),
+                Some(fmi3_logger),
+            )
+        };
+        assert!(
+            !c.is_null(),
+            "fmi3InstantiateCoSimulation refused a correct call"
+        );
+        Self {
+            c,
+            model: PhantomData,
+        }
+    }
+
+    /// The instance pointer, a live instance of `M` until `self` is dropped.
+    pub fn c(&self) -> fmi3Instance {
+        self.c
+    }
+}
+
+impl<M: Model> Default for Fmu3<M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<M: Model> Drop for Fmu3<M> {
+    fn drop(&mut self) {
+        // SAFETY: `c` is a live instance of `M`, created in `new` and freed only here.
+        unsafe { ffi3::free_instance::<M>(self.c) }
+    }
+}
+
+/// `bytes` with the token in its envelope replaced by `token` (when the envelope holds
+/// one of the same length) and resealed: a state of the FMI 2.0 corpus made into one an
+/// FMI 3.0 instance reads past its envelope.
+pub fn with_token(bytes: &[u8], token: &str) -> Vec<u8> {
+    let mut out = bytes.to_vec();
+    if envelope_guid(bytes).is_some_and(|g| g.len() == token.len()) {
+        out[16..16 + token.len()].copy_from_slice(token.as_bytes());
+        reseal(&mut out);
+    }
+    out
 }
 
 /// The value references of `M` whose variables have one of the types `bases`.

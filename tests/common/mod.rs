@@ -30,3 +30,141 @@ pub fn import3(name: &str) -> fmi::fmi3::import::Fmi3Import {
     );
     fmi::import::from_path(&path).expect("the fmi crate reads the FMU")
 }
+
+/// A co-simulation slave of either FMI version, as the tests drive it.
+pub trait Slave {
+    /// Set Real (Float64) variables.
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]);
+    /// Read Real (Float64) variables.
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]);
+    /// Set Enumeration variables to items (fmi2SetInteger, fmi3SetInt64).
+    fn set_items(&mut self, vrs: &[u32], items: &[i32]);
+    /// Read Boolean variables.
+    fn get_booleans(&mut self, vrs: &[u32], values: &mut [bool]);
+    /// One whole communication step from `t` over `h`.
+    fn step(&mut self, t: f64, h: f64);
+}
+
+/// One FMI version of the `fmi` crate: importing a built FMU and starting an instance.
+pub trait Version {
+    /// The imported FMU (an unzipped folder and its parsed description).
+    type Import: Sync;
+    /// An instance.
+    type Slave: Slave;
+    /// The built FMU called `name`.
+    fn import(name: &str) -> Self::Import;
+    /// An instance named `name`, with `init` run in initialization mode (from t = 0).
+    fn start(import: &Self::Import, name: &str, init: &dyn Fn(&mut dyn Slave)) -> Self::Slave;
+}
+
+/// FMI 2.0 (`target/fmu/`).
+pub struct Fmi2;
+/// FMI 3.0 (`target/fmu/fmi3/`).
+pub struct Fmi3;
+
+impl Slave for fmi::fmi2::instance::InstanceCS {
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) {
+        use fmi::fmi2::instance::Common;
+        self.set_real(vrs, values).ok().unwrap();
+    }
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) {
+        use fmi::fmi2::instance::Common;
+        self.get_real(vrs, values).ok().unwrap();
+    }
+    fn set_items(&mut self, vrs: &[u32], items: &[i32]) {
+        use fmi::fmi2::instance::Common;
+        self.set_integer(vrs, items).ok().unwrap();
+    }
+    fn get_booleans(&mut self, vrs: &[u32], values: &mut [bool]) {
+        use fmi::fmi2::instance::Common;
+        let mut raw = vec![0; vrs.len()];
+        self.get_boolean(vrs, &mut raw).ok().unwrap();
+        for (v, r) in values.iter_mut().zip(raw) {
+            *v = r != 0;
+        }
+    }
+    fn step(&mut self, t: f64, h: f64) {
+        use fmi::fmi2::instance::CoSimulation;
+        self.do_step(t, h, true).ok().unwrap();
+    }
+}
+
+impl Version for Fmi2 {
+    type Import = Fmi2Import;
+    type Slave = fmi::fmi2::instance::InstanceCS;
+    fn import(name: &str) -> Fmi2Import {
+        import(name)
+    }
+    fn start(import: &Fmi2Import, name: &str, init: &dyn Fn(&mut dyn Slave)) -> Self::Slave {
+        use fmi::fmi2::instance::Common;
+        let mut instance = import.instantiate_cs(name, false, false).unwrap();
+        instance.setup_experiment(None, 0.0, None).unwrap();
+        instance.enter_initialization_mode().unwrap();
+        init(&mut instance);
+        instance.exit_initialization_mode().ok().unwrap();
+        instance
+    }
+}
+
+impl Slave for fmi::fmi3::instance::InstanceCS {
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) {
+        use fmi::fmi3::GetSet;
+        self.set_float64(vrs, values).ok().unwrap();
+    }
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) {
+        use fmi::fmi3::GetSet;
+        self.get_float64(vrs, values).ok().unwrap();
+    }
+    fn set_items(&mut self, vrs: &[u32], items: &[i32]) {
+        use fmi::fmi3::GetSet;
+        // FMI 3.0 gives Enumerations Int64 values.
+        let items: Vec<i64> = items.iter().map(|&i| i64::from(i)).collect();
+        self.set_int64(vrs, &items).ok().unwrap();
+    }
+    fn get_booleans(&mut self, vrs: &[u32], values: &mut [bool]) {
+        use fmi::fmi3::GetSet;
+        self.get_boolean(vrs, values).ok().unwrap();
+    }
+    fn step(&mut self, t: f64, h: f64) {
+        use fmi::fmi3::CoSimulation;
+        let (mut event, mut terminate, mut early) = (true, true, true);
+        let mut reached = f64::NAN;
+        self.do_step(
+            t,
+            h,
+            true,
+            &mut event,
+            &mut terminate,
+            &mut early,
+            &mut reached,
+        )
+        .ok()
+        .unwrap();
+        // No event mode, no request to terminate, no early return: the whole step.
+        assert!(
+            !event && !terminate && !early && reached == t + h,
+            "{t} + {h}: {reached}"
+        );
+    }
+}
+
+impl Version for Fmi3 {
+    type Import = fmi::fmi3::import::Fmi3Import;
+    type Slave = fmi::fmi3::instance::InstanceCS;
+    fn import(name: &str) -> Self::Import {
+        import3(name)
+    }
+    fn start(import: &Self::Import, name: &str, init: &dyn Fn(&mut dyn Slave)) -> Self::Slave {
+        use fmi::fmi3::{Common, Fmi3Model};
+        let mut instance = import
+            .instantiate_cs(name, false, false, false, false, &[])
+            .unwrap();
+        instance
+            .enter_initialization_mode(None, 0.0, None)
+            .ok()
+            .unwrap();
+        init(&mut instance);
+        instance.exit_initialization_mode().ok().unwrap();
+        instance
+    }
+}
