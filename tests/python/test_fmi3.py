@@ -327,3 +327,20 @@ def test_every_function_in_every_state_answers_as_the_table_says(function, state
     finally:
         slave.slave.freeInstance()
         shutil.rmtree(slave.directory, ignore_errors=True)
+
+
+# ---- other importers -----------------------------------------------------------------
+
+from test_importers import SCENARIOS, ecos_run, fmpy_run  # noqa: E402
+
+
+@pytest.mark.parametrize("run", [fmpy_run, ecos_run], ids=["fmpy", "ecos"])
+@pytest.mark.parametrize("fmu", SCENARIOS)
+def test_importer_runs_the_fmi3_fmu_alone_with_the_expected_results(fmu, run):
+    """test_importers' scenarios (closed forms, a DOP853 reference) with the FMI 3.0 FMUs,
+    in fmpy and in ecos, which loads FMI 3.0 (and sets Float64 start values). OSP
+    libcosim refuses FMI 3.0 (README, importer table)."""
+    start, h, stop, outputs, expected, tolerance = SCENARIOS[fmu]
+    t, values = run(fmu3_path(fmu), start, h, stop, outputs)
+    np.testing.assert_allclose(t, h * np.arange(1, round(stop / h) + 1), rtol=0, atol=1e-9)
+    np.testing.assert_allclose(values, expected(t), rtol=0, atol=tolerance)
