@@ -167,7 +167,7 @@ pub(crate) fn default_experiment(w: &mut Xml, interface: &Interface) {
     empty(w, "DefaultExperiment", &attributes);
 }
 
-pub(crate) fn causality_name(c: Causality) -> &'static str {
+fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::CalculatedParameter => "calculatedParameter",
@@ -176,7 +176,7 @@ pub(crate) fn causality_name(c: Causality) -> &'static str {
     }
 }
 
-pub(crate) fn variability_name(v: Variability) -> &'static str {
+fn variability_name(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Discrete => "discrete",
@@ -202,7 +202,9 @@ fn model_variables(w: &mut Xml, interface: &Interface) {
     });
 }
 
-fn scalar_variable(w: &mut Xml, v: &Variable) {
+/// The attributes both versions give every variable: name, value reference,
+/// description, causality, variability and initial.
+pub(crate) fn variable_attributes(v: &Variable) -> Vec<(&'static str, String)> {
     let mut attributes = vec![
         attr("name", v.name),
         attr("valueReference", v.vr),
@@ -213,7 +215,11 @@ fn scalar_variable(w: &mut Xml, v: &Variable) {
     if let Some(initial) = initial_name(v.causality) {
         attributes.push(attr("initial", initial));
     }
-    element(w, "ScalarVariable", &attributes, |w| {
+    attributes
+}
+
+fn scalar_variable(w: &mut Xml, v: &Variable) {
+    element(w, "ScalarVariable", &variable_attributes(v), |w| {
         let (name, attributes) = type_element(v);
         empty(w, name, &attributes);
     });
@@ -231,38 +237,46 @@ pub(crate) fn push_opt(
 
 fn type_element(v: &Variable) -> (&'static str, Vec<(&'static str, String)>) {
     let mut a = Vec::new();
-    match v.kind {
+    if let Kind::Real {
+        unit, display_unit, ..
+    } = v.kind
+    {
+        push_opt(&mut a, "unit", unit.map(|u| u.name));
+        push_opt(&mut a, "displayUnit", display_unit);
+    }
+    range_and_start(&mut a, &v.kind);
+    let name = match v.kind {
+        Kind::Real { .. } => "Real",
+        Kind::Integer { .. } => "Integer",
+        Kind::Boolean { .. } => "Boolean",
+        Kind::Enumeration { .. } => "Enumeration",
+    };
+    (name, a)
+}
+
+/// The attributes both versions write alike after a variable's units: the declared type
+/// of an Enumeration, min, max and start.
+pub(crate) fn range_and_start(a: &mut Vec<(&'static str, String)>, kind: &Kind) {
+    match *kind {
         Kind::Real {
-            start,
-            unit,
-            display_unit,
-            min,
-            max,
+            start, min, max, ..
         } => {
-            push_opt(&mut a, "unit", unit.map(|u| u.name));
-            push_opt(&mut a, "displayUnit", display_unit);
-            push_opt(&mut a, "min", min);
-            push_opt(&mut a, "max", max);
-            push_opt(&mut a, "start", start);
-            ("Real", a)
+            push_opt(a, "min", min);
+            push_opt(a, "max", max);
+            push_opt(a, "start", start);
         }
         Kind::Integer { start, min, max } => {
-            push_opt(&mut a, "min", min);
-            push_opt(&mut a, "max", max);
-            push_opt(&mut a, "start", start);
-            ("Integer", a)
+            push_opt(a, "min", min);
+            push_opt(a, "max", max);
+            push_opt(a, "start", start);
         }
-        Kind::Boolean { start } => {
-            push_opt(&mut a, "start", start);
-            ("Boolean", a)
-        }
+        Kind::Boolean { start } => push_opt(a, "start", start),
         Kind::Enumeration {
             declared_type,
             start,
         } => {
             a.push(attr("declaredType", declared_type.name));
-            push_opt(&mut a, "start", start);
-            ("Enumeration", a)
+            push_opt(a, "start", start);
         }
     }
 }

@@ -16,8 +16,8 @@
 
 use crate::fmi::{Causality, Interface, Kind, Variable};
 use crate::fmi2::model_description::{
-    causality_name, default_experiment, flag, hash_token, initial_name, log_categories, push_opt,
-    unit_definitions, variability_name, GENERATION_TOOL,
+    default_experiment, flag, hash_token, initial_name, log_categories, push_opt, range_and_start,
+    unit_definitions, variable_attributes, GENERATION_TOOL,
 };
 use crate::xml::{attr, document, element, empty, Xml};
 
@@ -170,48 +170,18 @@ fn model_variables(w: &mut Xml, interface: &Interface) {
 }
 
 fn variable(w: &mut Xml, v: &Variable) {
-    let mut a = vec![
-        attr("name", v.name),
-        attr("valueReference", v.vr),
-        attr("description", v.description),
-        attr("causality", causality_name(v.causality)),
-        attr("variability", variability_name(v.variability)),
-    ];
-    if let Some(initial) = initial_name(v.causality) {
-        a.push(attr("initial", initial));
-    }
+    let mut a = variable_attributes(v);
+    push_opt(
+        &mut a,
+        "declaredType",
+        FloatType::of(&v.kind).map(FloatType::name),
+    );
+    range_and_start(&mut a, &v.kind);
     let element_name = match v.kind {
-        Kind::Real {
-            start, min, max, ..
-        } => {
-            push_opt(
-                &mut a,
-                "declaredType",
-                FloatType::of(&v.kind).map(FloatType::name),
-            );
-            push_opt(&mut a, "min", min);
-            push_opt(&mut a, "max", max);
-            push_opt(&mut a, "start", start);
-            "Float64"
-        }
-        Kind::Integer { start, min, max } => {
-            push_opt(&mut a, "min", min);
-            push_opt(&mut a, "max", max);
-            push_opt(&mut a, "start", start);
-            "Int32"
-        }
-        Kind::Boolean { start } => {
-            push_opt(&mut a, "start", start);
-            "Boolean"
-        }
-        Kind::Enumeration {
-            declared_type,
-            start,
-        } => {
-            a.push(attr("declaredType", declared_type.name));
-            push_opt(&mut a, "start", start);
-            "Enumeration"
-        }
+        Kind::Real { .. } => "Float64",
+        Kind::Integer { .. } => "Int32",
+        Kind::Boolean { .. } => "Boolean",
+        Kind::Enumeration { .. } => "Enumeration",
     };
     empty(w, element_name, &a);
 }

@@ -132,7 +132,9 @@ def test_fmpy_simulates_the_profile_to_its_closed_form():
 
 
 class Slave3:
-    """One FMI 3.0 instance through fmpy's FMU3Slave, set by variable name."""
+    """One FMI 3.0 instance through fmpy's FMU3Slave, set by variable name, with the face
+    of examples/cosim.py's Slave that paper.record drives (`vr`, `real`, and a `slave`
+    with getReal, setReal and doStep)."""
 
     def __init__(self, name, instance_name):
         path = fmu3_path(name)
@@ -140,57 +142,52 @@ class Slave3:
         self.directory = extract(str(path))
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
-        self.slave = FMU3Slave(
+        self.fmu = FMU3Slave(
             guid=self.md.guid,
             unzipDirectory=self.directory,
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=instance_name,
         )
-        self.slave.instantiate()
+        self.fmu.instantiate()
+        self.slave = self
 
     def start(self, parameters):
-        self.slave.enterInitializationMode(startTime=0.0)
+        self.fmu.enterInitializationMode(startTime=0.0)
         for name, value in parameters.items():
             if self.types[name] == "Enumeration":
-                self.slave.setInt64([self.vr[name]], [value])
+                self.fmu.setInt64([self.vr[name]], [value])
             else:
-                self.slave.setFloat64([self.vr[name]], [value])
-        self.slave.exitInitializationMode()
+                self.fmu.setFloat64([self.vr[name]], [value])
+        self.fmu.exitInitializationMode()
+
+    def real(self, name):
+        return self.fmu.getFloat64([self.vr[name]])[0]
+
+    def getReal(self, vrs):
+        return self.fmu.getFloat64(vrs)
+
+    def setReal(self, vrs, values):
+        self.fmu.setFloat64(vrs, list(values))
+
+    def doStep(self, t, h):
+        event, terminate, early, reached = self.fmu.doStep(t, h)
+        # No event mode, no early return, no request to terminate: the whole step.
+        assert not (event or terminate or early) and reached == t + h
 
     def close(self):
-        self.slave.terminate()
-        self.slave.freeInstance()
+        self.fmu.terminate()
+        self.fmu.freeInstance()
         shutil.rmtree(self.directory, ignore_errors=True)
 
 
 def simulate3(case):
-    """paper.simulate with the FMI 3.0 FMUs: the same Gauss-Seidel master and step."""
+    """paper.simulate with the FMI 3.0 FMUs: paper.record's Gauss-Seidel master and step."""
     profile, shaper, crane = (Slave3(n, n.lower()) for n in ("MotionProfile", "InputShaper", "OverheadCrane"))
     try:
         profile.start({})
         shaper.start({"shaper": paper.SHAPER_ITEMS[case.shaper], "f_n": paper.F_N_DESIGN})
         crane.start({"mode": paper.DRIVES[case.drive], "l": case.l, "m": case.m})
-        kinematic = case.drive == "kinematic"
-        source = ["a_x_ref", "a_y_ref"] if kinematic else ["x_ref", "y_ref"]
-        sink = ["a_x", "a_y"] if kinematic else ["x_ref", "y_ref"]
-        p_out = [profile.vr[n] for n in source]
-        s_in, s_out = [shaper.vr["u_x"], shaper.vr["u_y"]], [shaper.vr["y_x"], shaper.vr["y_y"]]
-        c_in = [crane.vr[n] for n in sink]
-        c_out = [crane.vr[n] for n in ("theta_x", "theta_y", "x", "y")]
-        n = int(round(paper.STOP_TIME / paper.H))
-        time = np.arange(n + 1) * paper.H
-        reference, out = np.empty((n + 1, 2)), np.empty((n + 1, 4))
-        for k, t in enumerate(time):
-            shaper.slave.setFloat64(s_in, profile.slave.getFloat64(p_out))
-            y = shaper.slave.getFloat64(s_out)
-            crane.slave.setFloat64(c_in, y)
-            reference[k] = y
-            out[k] = crane.slave.getFloat64(c_out)
-            if k < n:
-                for s in (profile, shaper, crane):
-                    event, terminate, early, reached = s.slave.doStep(t, paper.H)
-                    assert not (event or terminate or early)
-        return time, reference, out
+        return paper.record(case, profile, shaper, crane, paper.STOP_TIME)
     finally:
         for s in (profile, shaper, crane):
             s.close()
@@ -207,12 +204,11 @@ def simulate3(case):
     ids=str,
 )
 def test_fmu3slave_runs_the_papers_cases_as_the_fmi2_fmus_do(case):
-    fmi2 = paper.simulate(case)
-    time, reference, out = simulate3(case)
+    fmi2, fmi3 = paper.simulate(case), simulate3(case)
     # Bit for bit: the same model code behind both APIs.
-    assert np.array_equal(time, fmi2.time)
-    assert np.array_equal(reference, fmi2.reference)
-    assert np.array_equal(out[:, :2], fmi2.theta) and np.array_equal(out[:, 2:], fmi2.position)
+    for signal in ("time", "reference", "theta", "position"):
+        assert np.array_equal(getattr(fmi3, signal), getattr(fmi2, signal)), signal
+    assert fmi3.reference_end == fmi2.reference_end
     assert np.max(np.abs(fmi2.theta)) > 1e-3  # the run swung: the comparison is not of zeros
 
 
@@ -254,29 +250,29 @@ def enter(slave, state):
         return
     if state == "error":  # an illegal call: fmi3DoStep before initialization
         with pytest.raises(FMICallException):
-            slave.slave.doStep(0.0, H)
+            slave.fmu.doStep(0.0, H)
         return
-    slave.slave.enterInitializationMode(startTime=0.0)
+    slave.fmu.enterInitializationMode(startTime=0.0)
     if state == "initialization mode":
         return
     if state == "step failed":  # force mode with a huge force: the step overflows
-        slave.slave.setInt64([slave.vr["mode"]], [2])
-        slave.slave.setFloat64([slave.vr["f_x"]], [1e300])
-    slave.slave.exitInitializationMode()
+        slave.fmu.setInt64([slave.vr["mode"]], [2])
+        slave.fmu.setFloat64([slave.vr["f_x"]], [1e300])
+    slave.fmu.exitInitializationMode()
     if state == "step failed":
         with pytest.raises(FMICallException) as e:
-            slave.slave.doStep(0.0, H)
+            slave.fmu.doStep(0.0, H)
         assert e.value.status == DISCARD
         return
-    slave.slave.doStep(0.0, H)
+    slave.fmu.doStep(0.0, H)
     if state == "terminated":
-        slave.slave.terminate()
+        slave.fmu.terminate()
 
 
 def call(slave, function):
     """The raw status of `function` with ordinary arguments."""
-    f = slave.slave._functions
-    c = slave.slave.component
+    f = slave.fmu._functions
+    c = slave.fmu.component
     theta, x_ref = c_uint32(slave.vr["theta_x"]), c_uint32(slave.vr["x_ref"])
     value, flag = c_double(0.0), c_bool(False)
     if function == "fmi3SetDebugLogging":
@@ -325,7 +321,7 @@ def test_every_function_in_every_state_answers_as_the_table_says(function, state
         enter(slave, state)
         assert call(slave, function) == TABLE[function][STATES.index(state)]
     finally:
-        slave.slave.freeInstance()
+        slave.fmu.freeInstance()
         shutil.rmtree(slave.directory, ignore_errors=True)
 
 
