@@ -212,6 +212,40 @@ def test_fmu3slave_runs_the_papers_cases_as_the_fmi2_fmus_do(case):
     assert np.max(np.abs(fmi2.theta)) > 1e-3  # the run swung: the comparison is not of zeros
 
 
+def test_fmi3_fmu_state_round_trips_through_its_serialization():
+    """fmi3GetFMUState, fmi3SerializeFMUState, then 2 s of swing; fmi3DeserializeFMUState
+    and fmi3SetFMUState go back, and the same 2 s come out bit for bit. A state of another
+    FMU is refused: its envelope carries another instantiation token."""
+    crane = Slave3("OverheadCrane", "state")
+    other = Slave3("MotionProfile", "other")
+    try:
+        crane.start({"theta_x_0": 0.3, "mode": 3})
+        other.start({})
+        t, h = 0.0, 0.01
+        for _ in range(100):
+            crane.doStep(t, h)
+            t += h
+        saved = crane.fmu.serializeFMUState(crane.fmu.getFMUState())
+
+        def swing(t):
+            angles = []
+            for _ in range(200):
+                crane.doStep(t, h)
+                t += h
+                angles.append(crane.real("theta_x"))
+            return angles
+
+        first = swing(t)
+        crane.fmu.setFMUState(crane.fmu.deserializeFMUState(saved))
+        assert swing(t) == first and max(map(abs, first)) > 0.1
+        with pytest.raises(FMICallException):
+            other.fmu.deserializeFMUState(saved)
+    finally:
+        crane.close()
+        other.fmu.freeInstance()
+        shutil.rmtree(other.directory, ignore_errors=True)
+
+
 # ---- the FMI 3.0 state machine -------------------------------------------------------
 
 STATES = ["instantiated", "initialization mode", "step mode", "step failed", "terminated", "error"]
