@@ -29,7 +29,11 @@ G = 9.81
 L_DESIGN = 2.5  # the shaper is always designed for the nominal rope (Table 1)
 M_NOMINAL = 7000.0
 F_N_DESIGN = math.sqrt(G / L_DESIGN) / (2 * math.pi)
-SHAPER_ITEMS = {"none": 1, "ZV": 2, "ZVD": 3, "EI": 6}
+# InputShaper's `shaper` items (the paper's study uses none, ZV, ZVD and EI).
+SHAPER_ITEMS = {
+    "none": 1, "ZV": 2, "ZVD": 3, "ZVDD": 4, "ZVDDD": 5, "EI": 6,
+    "MZV": 7, "SinghoseEI": 8, "TwoHumpEI": 9, "ThreeHumpEI": 10,
+}
 DRIVES = {"PD": 1, "kinematic": 3}  # OverheadCrane's `mode` items: position, kinematic
 # The communication step: about 10 ms, chosen to divide the shaper's tap spacing (half a
 # period of the design mode). The shaper's output is exact at any step, but the crane
@@ -92,8 +96,8 @@ class Run:
         return {"max_swing": theta[during].max(), "residual": theta[after].max()}
 
 
-def load(name, instance_name):
-    path = FMU_DIR / f"{name}.fmu"
+def load(name, instance_name, fmu_dir=None):
+    path = pathlib.Path(fmu_dir or FMU_DIR) / f"{name}.fmu"
     if not path.is_file():
         raise StudyError(f"{path} is missing: build the FMUs first with scripts/build-fmus")
     return Slave(path, instance_name)
@@ -109,16 +113,21 @@ def start(slave, parameters):
         raise StudyError(f"{slave.path.name} refused its parameters: {said}") from None
 
 
-def simulate(case, f_n=F_N_DESIGN, stop_time=STOP_TIME):
-    """Run `case` with a fixed-step Gauss-Seidel master: profile, then shaper, then crane."""
-    profile = load("MotionProfile", "profile")
-    shaper = load("InputShaper", "shaper")
-    crane = load("OverheadCrane", "crane")
+def simulate(case, f_n=F_N_DESIGN, stop_time=STOP_TIME, extra=None, fmu_dir=None):
+    """Run `case` with a fixed-step Gauss-Seidel master: profile, then shaper, then crane.
+
+    `extra` adds parameters per FMU ({"MotionProfile": {...}, "InputShaper": {...},
+    "OverheadCrane": {...}}, name -> value); `fmu_dir` holds the .fmu files (default
+    target/fmu)."""
+    extra = extra or {}
+    profile = load("MotionProfile", "profile", fmu_dir)
+    shaper = load("InputShaper", "shaper", fmu_dir)
+    crane = load("OverheadCrane", "crane", fmu_dir)
     slaves = (profile, shaper, crane)
     try:
-        start(profile, {})
-        start(shaper, {"shaper": SHAPER_ITEMS[case.shaper], "f_n": f_n})
-        start(crane, {"mode": DRIVES[case.drive], "l": case.l, "m": case.m})
+        start(profile, dict(extra.get("MotionProfile", {})))
+        start(shaper, {"shaper": SHAPER_ITEMS[case.shaper], "f_n": f_n, **extra.get("InputShaper", {})})
+        start(crane, {"mode": DRIVES[case.drive], "l": case.l, "m": case.m, **extra.get("OverheadCrane", {})})
         return record(case, profile, shaper, crane, stop_time)
     finally:
         for s in slaves:

@@ -1,0 +1,393 @@
+"""Robustness sweeps of the crane system on Dask: every case of a grid (rope length,
+payload, shaper design, drive, design-frequency error, move distance, ...) run through
+the FMUs by examples/paper.py's master, on a local cluster or on a cluster by address.
+
+    scripts/sweep examples/sweeps/paper_dense.toml [--out DIR] [--scheduler tcp://HOST:PORT]
+                  [--workers N] [--batch N] [--max-cases N]
+
+The sweep definition (TOML) names the axes and their values, a list (`l = [1.9, 2.5]`) or
+a range (`l = {from = 1.5, to = 3.5, steps = 9}`); every combination is one case. Axes:
+`l`, `m` (the crane's rope length and payload), `shaper` (InputShaper's design names),
+`drive` (`PD` or `kinematic`), `f_n_error` (the shaper designed for f_n (1 + error) of the
+2.5 m rope), `zeta`, `V_tol`, `X`, `Y` (the move), plus fixed `stop_time`.
+
+Results: one Parquet dataset (a folder of part files, pyarrow) with one row per case and
+axis: every input, the residual swing (largest |theta| over the 70 s after the shaped
+reference has ended), the largest swing until then, the move time, and the FMU's message
+for a case that failed. A sweep started again skips the cases already in the dataset.
+"""
+
+import argparse
+import hashlib
+import itertools
+import json
+import os
+import pathlib
+import sys
+import tempfile
+import tomllib
+
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+
+import paper  # noqa: E402
+from cosim import FMICallException  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
+# What a worker needs to import to run a case, dependencies first.
+MASTER_MODULES = ("cosim.py", "shaper_closed_form.py", "paper.py", "sweep.py")
+FMUS = ("MotionProfile", "InputShaper", "OverheadCrane")
+AXES = ("l", "m", "shaper", "drive", "f_n_error", "zeta", "V_tol", "X", "Y")
+DEFAULTS = {
+    "l": paper.L_DESIGN,
+    "m": paper.M_NOMINAL,
+    "shaper": "ZV",
+    "drive": "PD",
+    "f_n_error": 0.0,
+    "zeta": 0.0,
+    "V_tol": 0.05,
+    "X": 8.0,
+    "Y": 4.0,
+}
+COLUMNS = (
+    "case_id", "axis", *AXES, "residual_deg", "max_swing_deg", "move_time_s", "error",
+)  # fmt: skip
+
+
+class SweepError(Exception):
+    """A problem with the sweep definition or the set-up, said so that a user can act."""
+
+
+def axis_values(name, spec):
+    """The values of one axis: a list, a single value, or {from, to, steps}."""
+    if name not in AXES:
+        raise SweepError(f"unknown axis '{name}': the axes are {', '.join(AXES)}")
+    if isinstance(spec, dict):
+        missing = {"from", "to", "steps"} - spec.keys()
+        if missing or spec["steps"] < 1:
+            raise SweepError(f"axis '{name}': a range needs from, to and steps >= 1 (got {spec})")
+        return [float(v) for v in np.linspace(spec["from"], spec["to"], int(spec["steps"]))]
+    return list(spec) if isinstance(spec, list) else [spec]
+
+
+def read_definition(path):
+    """The sweep's name, its stop time and its cases (dicts of every axis)."""
+    try:
+        definition = tomllib.loads(pathlib.Path(path).read_text())
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        raise SweepError(f"cannot read the sweep definition {path}: {e}") from None
+    axes = definition.get("axes", {})
+    if not axes:
+        raise SweepError(f"{path} has no [axes] table: name at least one axis")
+    names = list(axes)
+    values = [axis_values(n, axes[n]) for n in names]
+    for name, allowed in (("shaper", paper.SHAPER_ITEMS), ("drive", paper.DRIVES)):
+        for value in axis_values(name, axes.get(name, DEFAULTS[name])):
+            if value not in allowed:
+                raise SweepError(f"axis '{name}': '{value}' is not one of {', '.join(allowed)}")
+    cases = [{**DEFAULTS, **dict(zip(names, combination))} for combination in itertools.product(*values)]
+    for case in cases:
+        case["case_id"] = case_id(case)
+    return definition.get("name", pathlib.Path(path).stem), definition.get("stop_time", paper.STOP_TIME), cases
+
+
+def case_id(case):
+    """A stable id of the case's inputs: the same case always gets the same id."""
+    text = json.dumps({a: case[a] for a in AXES}, sort_keys=True)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+# ---- on a worker -------------------------------------------------------------------------
+
+_EXTRACTED = {}
+
+
+def fmu_folder(archives):
+    """A folder with the .fmu files, written once per worker process and reused."""
+    key = hashlib.sha256(b"".join(archives[n] for n in FMUS)).hexdigest()
+    if key not in _EXTRACTED:
+        folder = pathlib.Path(tempfile.mkdtemp(prefix="antisway-sweep-"))
+        for name in FMUS:
+            (folder / f"{name}.fmu").write_bytes(archives[name])
+        _EXTRACTED[key] = folder
+    return _EXTRACTED[key]
+
+
+def run_case(case, fmu_dir, stop_time):
+    """The rows (one per axis) of one case, or rows carrying the failure's message."""
+    plant = paper.Case(case["shaper"], case["drive"], l=case["l"], m=case["m"])
+    extra = {
+        "MotionProfile": {"X": case["X"], "Y": case["Y"]},
+        "InputShaper": {"zeta": case["zeta"], "V_tol": case["V_tol"]},
+    }
+    f_n = paper.F_N_DESIGN * (1.0 + case["f_n_error"])
+    inputs = {a: case[a] for a in AXES}
+    try:
+        run = paper.simulate(plant, f_n=f_n, stop_time=stop_time, extra=extra, fmu_dir=fmu_dir)
+    except (paper.StudyError, FMICallException) as e:  # a failed case is a row, not the end
+        message = str(e) or type(e).__name__
+        return [
+            {"case_id": case["case_id"], "axis": axis, **inputs, "residual_deg": np.nan,
+             "max_swing_deg": np.nan, "move_time_s": np.nan, "error": message}
+            for axis in ("x", "y")
+        ]  # fmt: skip
+    rows = []
+    for k, axis in enumerate(("x", "y")):
+        m = run.metrics(k)
+        rows.append(
+            {"case_id": case["case_id"], "axis": axis, **inputs,
+             "residual_deg": float(np.degrees(m["residual"])),
+             "max_swing_deg": float(np.degrees(m["max_swing"])),
+             "move_time_s": float(run.reference_end), "error": None}
+        )  # fmt: skip
+    return rows
+
+
+def run_batch(cases, archives, stop_time):
+    """A task: the rows of every case of the batch."""
+    folder = fmu_folder(archives)
+    return [row for case in cases for row in run_case(case, folder, stop_time)]
+
+
+# ---- the dataset ---------------------------------------------------------------------------
+
+
+def done_ids(out):
+    """The case ids already in the dataset at `out` (none if there is no dataset)."""
+    import pyarrow.parquet as pq
+
+    parts = sorted(pathlib.Path(out).glob("part-*.parquet"))
+    if not parts:
+        return set()
+    return set(pq.read_table([str(p) for p in parts], columns=["case_id"]).column("case_id").to_pylist())
+
+
+def write_part(out, rows):
+    """Append `rows` as one part file, written whole under a temporary name and renamed,
+    so that an interrupted sweep leaves no half-written part behind."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    table = pa.Table.from_pylist(rows, schema=schema())
+    name = f"part-{rows[0]['case_id']}-{len(rows)}.parquet"
+    temporary = out / f".{name}.partial"
+    pq.write_table(table, temporary)
+    os.replace(temporary, out / name)
+
+
+def schema():
+    import pyarrow as pa
+
+    numbers = {"l", "m", "f_n_error", "zeta", "V_tol", "X", "Y", "residual_deg", "max_swing_deg", "move_time_s"}
+    return pa.schema([(c, pa.float64() if c in numbers else pa.string()) for c in COLUMNS])
+
+
+def read_dataset(out):
+    """Every row of the dataset at `out`, as dicts."""
+    import pyarrow.parquet as pq
+
+    parts = sorted(pathlib.Path(out).glob("part-*.parquet"))
+    return pq.read_table([str(p) for p in parts], schema=schema()).to_pylist() if parts else []
+
+
+# ---- the pictures and the summary ---------------------------------------------------------
+
+
+def frequency_ratio(row):
+    """omega / omega_n of a row: the pendulum's small-swing frequency for its rope over the
+    frequency the shaper was designed for."""
+    return float(np.sqrt(paper.L_DESIGN / row["l"]) / (1.0 + row["f_n_error"]))
+
+
+def percent_of_unshaped(rows):
+    """(row, residual in % of the unshaped case of the same plant and move) for every shaped
+    row whose unshaped case is in the dataset; the worse axis of each case."""
+    def plant(r):
+        return (r["drive"], r["l"], r["m"], r["X"], r["Y"], r["axis"])
+
+    unshaped = {plant(r): r["residual_deg"] for r in rows if r["shaper"] == "none" and not r["error"]}
+    worst = {}
+    for r in rows:
+        base = unshaped.get(plant(r))
+        if r["shaper"] == "none" or r["error"] or not base:
+            continue
+        key = r["case_id"]
+        value = 100.0 * r["residual_deg"] / base
+        if key not in worst or value > worst[key][1]:
+            worst[key] = (r, value)
+    return list(worst.values())
+
+
+def band_width(points, level=5.0):
+    """The total width, in omega / omega_n, where the residual stays at or below `level` %:
+    over the sampled (ratio, residual) points, linear between neighbours. For EI this is
+    both lobes of its band (its residual at omega_n is its V_tol, 5 %)."""
+    points = sorted(points)
+    width = 0.0
+    for (r0, v0), (r1, v1) in zip(points, points[1:]):
+        if v0 <= level and v1 <= level:
+            width += r1 - r0
+        elif (v0 <= level) != (v1 <= level):
+            crossing = r0 + (level - v0) / (v1 - v0) * (r1 - r0)
+            width += crossing - r0 if v0 <= level else r1 - crossing
+    return float(width)
+
+
+def report(out, rows):
+    """Heat maps of the residual (% of unshaped) over rope length x payload per design and
+    drive, the measured sensitivity curves over the linear V of eq. 4, and summary.csv
+    (measured I_5% against the linear one), into `out`."""
+    import csv
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = pathlib.Path(out)
+    shaped = percent_of_unshaped(rows)
+    designs = sorted({r["shaper"] for r, _ in shaped}, key=list(paper.SHAPER_ITEMS).index)
+    drives = sorted({r["drive"] for r, _ in shaped})
+    written = []
+    for drive in drives:
+        cells = [(r, v) for r, v in shaped if r["drive"] == drive and r["f_n_error"] == 0.0]
+        ls = sorted({r["l"] for r, _ in cells})
+        ms = sorted({r["m"] for r, _ in cells})
+        if len(ls) < 2 or len(ms) < 2 or not designs:
+            continue
+        fig, axes = plt.subplots(1, len(designs), figsize=(3.2 * len(designs), 3.2), squeeze=False)
+        for ax, design in zip(axes[0], designs):
+            grid = np.full((len(ms), len(ls)), np.nan)
+            for r, v in cells:
+                if r["shaper"] == design:
+                    grid[ms.index(r["m"]), ls.index(r["l"])] = v
+            image = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis", vmin=0, vmax=25,
+                              extent=(ls[0], ls[-1], ms[0], ms[-1]))  # fmt: skip
+            ax.set_title(design)
+            ax.set_xlabel("rope length l (m)")
+        axes[0][0].set_ylabel("payload m (kg)")
+        fig.colorbar(image, ax=axes[0].tolist(), label="residual, % of unshaped")
+        path = out / f"map_{drive}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    summary = []
+    if designs:
+        fig, axes = plt.subplots(1, len(designs), figsize=(3.2 * len(designs), 3.0), squeeze=False, sharey=True)
+        ratio = np.linspace(0.5, 1.6, 400)
+        for ax, design in zip(axes[0], designs):
+            linear = None
+            if design in ("ZV", "ZVD", "ZVDD", "ZVDDD", "EI"):
+                v = 100.0 * paper.sensitivity(design, ratio)
+                ax.plot(ratio, v, "k-", lw=1, label="linear V (eq. 4)")
+                linear = band_width(list(zip(ratio, v)))
+            for drive, marker in zip(drives, "o^"):
+                pts = [(frequency_ratio(r), v) for r, v in shaped if r["shaper"] == design and r["drive"] == drive]
+                if pts:
+                    ax.plot(*zip(*sorted(pts)), marker, ms=3, label=drive)
+                    summary.append({"design": design, "drive": drive, "measured_I5": round(band_width(pts), 4),
+                                    "linear_I5": None if linear is None else round(linear, 4), "cases": len(pts)})  # fmt: skip
+            ax.axhline(5.0, color="r", lw=0.8, ls="--")
+            ax.set_title(design)
+            ax.set_xlabel("omega / omega_n")
+            ax.set_ylim(0, 60)
+        axes[0][0].set_ylabel("residual, % of unshaped")
+        axes[0][0].legend(fontsize=7)
+        path = out / "sensitivity_measured.png"
+        fig.tight_layout()
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    with open(out / "summary.csv", "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=["design", "drive", "measured_I5", "linear_I5", "cases"])
+        writer.writeheader()
+        writer.writerows(summary)
+    written.append(out / "summary.csv")
+    return written
+
+
+# ---- the engine ----------------------------------------------------------------------------
+
+
+def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None, progress=True):
+    """Run every case of `definition` not yet in the dataset at `out`; returns the number
+    of cases run. `max_cases` stops after that many new cases (a partial sweep)."""
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    name, stop_time, cases = read_definition(definition)
+    done = done_ids(out)
+    todo = [c for c in cases if c["case_id"] not in done]
+    if max_cases is not None:
+        todo = todo[:max_cases]
+    archives = {}
+    for fmu in FMUS:
+        path = paper.FMU_DIR / f"{fmu}.fmu"
+        if not path.is_file():
+            raise SweepError(f"{path} is missing: build the FMUs first with scripts/build-fmus")
+        archives[fmu] = path.read_bytes()
+    if not todo:
+        print(f"{name}: all {len(cases)} cases are in {out} already")
+        return 0
+    cluster = None
+    if scheduler:
+        client = Client(scheduler)
+        # The workers of a cluster started elsewhere import the master from these files.
+        for module in MASTER_MODULES:
+            client.upload_file(str(EXAMPLES / module))
+    else:
+        n = workers or os.cpu_count() or 1
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    try:
+        shared = client.scatter(archives, broadcast=True)
+        batches = [todo[i : i + batch] for i in range(0, len(todo), batch)]
+        futures = [client.submit(run_batch, b, shared, stop_time, pure=False) for b in batches]
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=len(todo), unit="case", desc=name, file=sys.stderr)
+        for future in as_completed(futures):
+            rows = future.result()
+            write_part(out, rows)
+            if bar is not None:
+                bar.update(len(rows) // 2)
+        if bar is not None:
+            bar.close()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    return len(todo)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("definition", help="the sweep definition (TOML), e.g. examples/sweeps/paper_dense.toml")
+    parser.add_argument("--out", help="the dataset folder (default target/sweep/<name>)")
+    parser.add_argument("--scheduler", help="a running dask scheduler, tcp://HOST:PORT (default: a local cluster)")
+    parser.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
+    parser.add_argument("--batch", type=int, default=4, help="cases per task (default 4)")
+    parser.add_argument("--max-cases", type=int, help="stop after this many new cases")
+    args = parser.parse_args(argv)
+    try:
+        name, _, cases = read_definition(args.definition)
+        out = pathlib.Path(args.out or ROOT / "target" / "sweep" / name)
+        ran = sweep(args.definition, out, args.scheduler, args.workers, args.batch, args.max_cases)
+    except SweepError as e:
+        print(f"sweep: {e}", file=sys.stderr)
+        return 2
+    rows = read_dataset(out)
+    failed = {r["case_id"] for r in rows if r["error"]}
+    print(f"{name}: ran {ran} cases; the dataset {out} holds {len(rows) // 2} of {len(cases)} ({len(failed)} failed)")
+    for path in report(out, rows):
+        print(f"  wrote {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

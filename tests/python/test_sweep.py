@@ -1,0 +1,179 @@
+"""The robustness sweep on Dask (examples/sweep.py): a small grid on a LocalCluster gives
+the paper master's numbers, a resumed sweep the full dataset with no duplicate, a failing
+case a row with the FMU's message; bad definitions are refused by name; and a sweep on a
+real `dask scheduler` with two `dask worker` processes on 127.0.0.1 survives one worker
+killed mid-sweep with every case present exactly once."""
+
+import pathlib
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import paper
+import sweep
+
+GRID = """
+name = "test"
+[axes]
+l = [2.5, 1.9]
+shaper = ["ZV", "EI"]
+"""
+
+
+def definition(tmp_path, text=GRID):
+    path = tmp_path / "grid.toml"
+    path.write_text(text)
+    return path
+
+
+def rows_by_case(out):
+    rows = sweep.read_dataset(out)
+    return {(r["case_id"], r["axis"]): r for r in rows}
+
+
+def test_a_small_grid_gives_the_paper_masters_numbers(tmp_path):
+    out = tmp_path / "out"
+    assert sweep.sweep(definition(tmp_path), out, workers=2, batch=1, progress=False) == 4
+    rows = sweep.read_dataset(out)
+    assert len(rows) == 8 and not any(r["error"] for r in rows)
+    for l, shaper in [(2.5, "ZV"), (1.9, "EI")]:
+        run = paper.simulate(paper.Case(shaper, "PD", l=l))
+        for k, axis in enumerate(("x", "y")):
+            (row,) = [r for r in rows if r["l"] == l and r["shaper"] == shaper and r["axis"] == axis]
+            metrics = run.metrics(k)
+            # The same master, the same FMUs: the same bits.
+            assert row["residual_deg"] == float(np.degrees(metrics["residual"]))
+            assert row["max_swing_deg"] == float(np.degrees(metrics["max_swing"]))
+            assert row["move_time_s"] == run.reference_end
+
+
+def test_a_resumed_sweep_gives_the_full_dataset_with_no_duplicate(tmp_path):
+    grid = definition(tmp_path)
+    partial, full = tmp_path / "partial", tmp_path / "full"
+    assert sweep.sweep(grid, partial, workers=2, batch=1, max_cases=1, progress=False) == 1
+    assert len(sweep.done_ids(partial)) == 1
+    # Started again: only the three missing cases run.
+    assert sweep.sweep(grid, partial, workers=2, batch=1, progress=False) == 3
+    assert sweep.sweep(grid, partial, workers=2, progress=False) == 0
+    sweep.sweep(grid, full, workers=2, batch=2, progress=False)
+    resumed, whole = rows_by_case(partial), rows_by_case(full)
+    assert len(sweep.read_dataset(partial)) == len(resumed) == 8
+    assert resumed == whole
+
+
+def test_a_failing_case_is_recorded_with_the_fmus_message(tmp_path):
+    grid = definition(tmp_path, 'name = "bad"\n[axes]\nm = [7000.0, -5.0]\n')
+    out = tmp_path / "out"
+    sweep.sweep(grid, out, workers=1, batch=2, progress=False)
+    rows = sweep.read_dataset(out)
+    failed = [r for r in rows if r["error"]]
+    assert {r["m"] for r in failed} == {-5.0} and len(failed) == 2
+    assert "OverheadCrane.fmu refused its parameters" in failed[0]["error"] and "m = -5" in failed[0]["error"]
+    assert all(np.isnan(r["residual_deg"]) for r in failed)
+    assert all(r["error"] is None and r["residual_deg"] > 0 for r in rows if r["m"] == 7000.0)
+
+
+@pytest.mark.parametrize(
+    "text, said",
+    [
+        ("[axes]\nrope = [2.5]\n", "unknown axis 'rope'"),
+        ('[axes]\nshaper = ["ZW"]\n', "'ZW' is not one of none, ZV"),
+        ("[axes]\nl = {from = 1.0, to = 2.0}\n", "a range needs from, to and steps"),
+        ("name = 'x'\n", "has no [axes] table"),
+    ],
+)
+def test_a_bad_definition_is_refused_by_name(tmp_path, text, said):
+    with pytest.raises(sweep.SweepError, match=None) as e:
+        sweep.read_definition(definition(tmp_path, text))
+    assert said in str(e.value)
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_a_real_cluster_survives_a_killed_worker(tmp_path):
+    dask = pathlib.Path(sys.executable).parent / "dask"
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    scheduler = subprocess.Popen(
+        [dask, "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard"], **quiet
+    )
+    workers = [
+        subprocess.Popen(
+            [dask, "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard",
+             "--host", "127.0.0.1", "--no-nanny"],
+            **quiet,
+        )  # fmt: skip
+        for _ in range(2)
+    ]
+    grid = definition(tmp_path, 'name = "cluster"\n[axes]\nl = [1.9, 2.2, 2.5, 2.8]\nshaper = ["ZV", "EI"]\n')
+    out = tmp_path / "out"
+    killed = threading.Event()
+    parts_at_kill = []
+
+    def kill_one_worker_mid_sweep():
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not list(out.glob("part-*.parquet")):
+            time.sleep(0.01)
+        workers[0].send_signal(signal.SIGKILL)
+        parts_at_kill.append(len(list(out.glob("part-*.parquet"))))
+        killed.set()
+
+    try:
+        from distributed import Client
+
+        with Client(address, timeout=30) as client:
+            client.wait_for_workers(2, timeout=60)
+        watcher = threading.Thread(target=kill_one_worker_mid_sweep, daemon=True)
+        watcher.start()
+        assert sweep.sweep(grid, out, scheduler=address, batch=1, progress=False) == 8
+        watcher.join(timeout=130)
+        # The worker died mid-sweep: with one of eight cases done, at most a few more.
+        assert killed.is_set() and workers[0].poll() is not None
+        assert parts_at_kill[0] < 8
+        ids = [r["case_id"] for r in sweep.read_dataset(out) if r["axis"] == "x"]
+        _, _, cases = sweep.read_definition(grid)
+        assert sorted(ids) == sorted(c["case_id"] for c in cases)  # each case exactly once
+    finally:
+        for p in [*workers, scheduler]:
+            p.kill()
+            p.wait(timeout=30)
+
+
+def test_band_width_interpolates_the_crossings():
+    # Linear between samples: 10 % at 0.9 and 1.1, 0 at 1.0 cross 5 % at 0.95 and 1.05.
+    assert sweep.band_width([(0.9, 10.0), (1.0, 0.0), (1.1, 10.0)]) == pytest.approx(0.1)
+    # Two lobes (EI-like): both counted; nothing below the level, nothing counted.
+    assert sweep.band_width([(0.8, 9.0), (0.9, 1.0), (1.0, 9.0), (1.1, 1.0), (1.2, 9.0)]) == pytest.approx(0.2)
+    assert sweep.band_width([(0.9, 6.0), (1.1, 7.0)]) == 0.0
+
+
+def test_the_report_maps_the_grid_and_measures_i5_like_the_linear_theory(tmp_path):
+    # The ideal drive: the residual ratio is V(omega / omega_n) within 3 % (README), so the
+    # measured I_5% of ZV from three rope lengths around 2.5 m is the linear 0.0637 to
+    # within the interpolation between samples.
+    grid = definition(
+        tmp_path,
+        'name = "report"\n[axes]\nl = [2.3, 2.5, 2.7]\nm = [3500.0, 7000.0]\nshaper = ["none", "ZV"]\ndrive = ["kinematic"]\n',
+    )
+    out = tmp_path / "out"
+    sweep.sweep(grid, out, workers=2, batch=2, progress=False)
+    written = sweep.report(out, sweep.read_dataset(out))
+    assert {p.name for p in written} == {"map_kinematic.png", "sensitivity_measured.png", "summary.csv"}
+    assert all(p.stat().st_size > 1000 for p in written if p.suffix == ".png")
+    import csv
+
+    (zv,) = list(csv.DictReader(open(out / "summary.csv")))
+    assert zv["design"] == "ZV" and int(zv["cases"]) == 6
+    assert float(zv["linear_I5"]) == pytest.approx(0.0637, abs=5e-4)
+    assert abs(float(zv["measured_I5"]) - float(zv["linear_I5"])) < 5e-3
