@@ -259,7 +259,9 @@ def report(out, rows):
         ms = sorted({r["m"] for r, _ in cells})
         if len(ls) < 2 or len(ms) < 2 or not designs:
             continue
-        fig, axes = plt.subplots(1, len(designs), figsize=(3.2 * len(designs), 3.2), squeeze=False)
+        fig, axes = plt.subplots(
+            1, len(designs), figsize=(3.4 * len(designs) + 1.0, 3.4), squeeze=False, constrained_layout=True
+        )
         for ax, design in zip(axes[0], designs):
             grid = np.full((len(ms), len(ls)), np.nan)
             for r, v in cells:
@@ -267,7 +269,7 @@ def report(out, rows):
                     grid[ms.index(r["m"]), ls.index(r["l"])] = v
             image = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis", vmin=0, vmax=25,
                               extent=(ls[0], ls[-1], ms[0], ms[-1]))  # fmt: skip
-            ax.set_title(design)
+            ax.set_title(f"{design}, {drive} drive")
             ax.set_xlabel("rope length l (m)")
         axes[0][0].set_ylabel("payload m (kg)")
         fig.colorbar(image, ax=axes[0].tolist(), label="residual, % of unshaped")
@@ -277,7 +279,9 @@ def report(out, rows):
         written.append(path)
     summary = []
     if designs:
-        fig, axes = plt.subplots(1, len(designs), figsize=(3.2 * len(designs), 3.0), squeeze=False, sharey=True)
+        fig, axes = plt.subplots(
+            1, len(designs), figsize=(3.4 * len(designs), 3.2), squeeze=False, sharey=True, constrained_layout=True
+        )
         ratio = np.linspace(0.5, 1.6, 400)
         for ax, design in zip(axes[0], designs):
             linear = None
@@ -298,7 +302,6 @@ def report(out, rows):
         axes[0][0].set_ylabel("residual, % of unshaped")
         axes[0][0].legend(fontsize=7)
         path = out / "sensitivity_measured.png"
-        fig.tight_layout()
         fig.savefig(path, dpi=110)
         plt.close(fig)
         written.append(path)

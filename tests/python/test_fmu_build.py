@@ -97,4 +97,5 @@ def test_usage_errors_say_what_is_wanted(tmp_path):
 def test_an_unknown_platform_is_named_with_the_known_ones():
     done = fmu_build("--platforms", "linux64,win32")
     assert done.returncode != 0
-    assert "unknown platform 'win32'" in done.stderr and "linux64, win64, darwin64" in done.stderr
+    assert "unknown platform 'win32'" in done.stderr
+    assert "linux64, win64, aarch64-linux, darwin64" in done.stderr
