@@ -3,7 +3,7 @@ payload, shaper design, drive, design-frequency error, move distance, ...) run t
 the FMUs by examples/paper.py's master, on a local cluster or on a cluster by address.
 
     scripts/sweep examples/sweeps/paper_dense.toml [--out DIR] [--scheduler tcp://HOST:PORT]
-                  [--workers N] [--batch N] [--max-cases N]
+                  [--workers N] [--batch N] [--max-cases N] [--runner native|fmpy]
 
 The sweep definition (TOML) names the axes and their values, a list (`l = [1.9, 2.5]`) or
 a range (`l = {from = 1.5, to = 3.5, steps = 9}`); every combination is one case. Axes:
@@ -39,6 +39,7 @@ EXAMPLES = ROOT / "examples"
 # What a worker needs to import to run a case, dependencies first.
 MASTER_MODULES = ("cosim.py", "shaper_closed_form.py", "paper.py", "sweep.py")
 FMUS = ("MotionProfile", "InputShaper", "OverheadCrane")
+RUNNER = "sweep-runner"  # the native runner's binary (cargo build --release -p sweep-runner)
 AXES = ("l", "m", "shaper", "drive", "f_n_error", "zeta", "V_tol", "X", "Y")
 DEFAULTS = {
     "l": paper.L_DESIGN,
@@ -105,12 +106,16 @@ _EXTRACTED = {}
 
 
 def fmu_folder(archives):
-    """A folder with the .fmu files, written once per worker process and reused."""
-    key = hashlib.sha256(b"".join(archives[n] for n in FMUS)).hexdigest()
+    """A folder with the .fmu files (and the native runner, if it travels with them),
+    written once per worker process and reused."""
+    key = hashlib.sha256(b"".join(archives[n] for n in sorted(archives))).hexdigest()
     if key not in _EXTRACTED:
         folder = pathlib.Path(tempfile.mkdtemp(prefix="antisway-sweep-"))
         for name in FMUS:
             (folder / f"{name}.fmu").write_bytes(archives[name])
+        if RUNNER in archives:
+            (folder / RUNNER).write_bytes(archives[RUNNER])
+            (folder / RUNNER).chmod(0o755)
         _EXTRACTED[key] = folder
     return _EXTRACTED[key]
 
@@ -146,9 +151,48 @@ def run_case(case, fmu_dir, stop_time):
 
 
 def run_batch(cases, archives, stop_time):
-    """A task: the rows of every case of the batch."""
+    """A task: the rows of every case of the batch, by the native runner where it came
+    with the archives, else by the fmpy master."""
     folder = fmu_folder(archives)
+    if RUNNER in archives:
+        return run_native(cases, folder, stop_time)
     return [row for case in cases for row in run_case(case, folder, stop_time)]
+
+
+def native_case(case, stop_time):
+    """A case as the native runner reads it (sweep-runner/src/main.rs, `Case`)."""
+    return {
+        "case_id": case["case_id"], "l": case["l"], "m": case["m"],
+        "shaper": paper.SHAPER_ITEMS[case["shaper"]], "f_n": paper.F_N_DESIGN * (1.0 + case["f_n_error"]),
+        "zeta": case["zeta"], "V_tol": case["V_tol"], "drive": paper.DRIVES[case["drive"]],
+        "X": case["X"], "Y": case["Y"], "h": paper.H, "stop_time": stop_time, "window": paper.RESIDUAL_WINDOW,
+    }  # fmt: skip
+
+
+def run_native(cases, folder, stop_time):
+    """The rows of `cases` from one run of the native runner over the whole batch."""
+    import subprocess
+
+    lines = "".join(json.dumps(native_case(c, stop_time)) + "\n" for c in cases)
+    done = subprocess.run(
+        [str(folder / RUNNER), str(folder)], input=lines, capture_output=True, text=True, check=False
+    )
+    if done.returncode != 0:
+        raise SweepError(f"the native runner failed ({done.returncode}): {done.stderr.strip()}")
+    by_id = {c["case_id"]: c for c in cases}
+    rows = []
+    for line in done.stdout.splitlines():
+        outcome = json.loads(line)
+        inputs = {a: by_id[outcome["case_id"]][a] for a in AXES}
+        for k, axis in enumerate(("x", "y")):
+            result = (outcome["axes"] or [{}, {}])[k]
+            rows.append(
+                {"case_id": outcome["case_id"], "axis": axis, **inputs,
+                 "residual_deg": result.get("residual_deg", np.nan),
+                 "max_swing_deg": result.get("max_swing_deg", np.nan),
+                 "move_time_s": result.get("move_time_s", np.nan), "error": outcome["error"]}
+            )  # fmt: skip
+    return rows
 
 
 # ---- the dataset ---------------------------------------------------------------------------
@@ -316,9 +360,11 @@ def report(out, rows):
 # ---- the engine ----------------------------------------------------------------------------
 
 
-def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None, progress=True):
-    """Run every case of `definition` not yet in the dataset at `out`; returns the number
-    of cases run. `max_cases` stops after that many new cases (a partial sweep)."""
+def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None, progress=True, runner="fmpy"):
+    """Run every case of `definition` not yet in the dataset at `out` with `runner`
+    (`fmpy`: the paper's master on fmpy; `native`: sweep-runner, the same master in Rust
+    on the fmi crate); returns the number of cases run. `max_cases` stops after that many
+    new cases (a partial sweep)."""
     from dask.distributed import Client, LocalCluster, as_completed
 
     name, stop_time, cases = read_definition(definition)
@@ -332,6 +378,13 @@ def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None
         if not path.is_file():
             raise SweepError(f"{path} is missing: build the FMUs first with scripts/build-fmus")
         archives[fmu] = path.read_bytes()
+    if runner == "native":
+        binary = ROOT / "target" / "release" / RUNNER
+        if not binary.is_file():
+            raise SweepError(f"{binary} is missing: build it with cargo build --release -p sweep-runner")
+        archives[RUNNER] = binary.read_bytes()
+    elif runner != "fmpy":
+        raise SweepError(f"unknown runner '{runner}': the runners are fmpy and native")
     if not todo:
         print(f"{name}: all {len(cases)} cases are in {out} already")
         return 0
@@ -376,11 +429,13 @@ def main(argv=None):
     parser.add_argument("--workers", type=int, help="local worker processes (default: one per core)")
     parser.add_argument("--batch", type=int, default=4, help="cases per task (default 4)")
     parser.add_argument("--max-cases", type=int, help="stop after this many new cases")
+    parser.add_argument("--runner", choices=["fmpy", "native"], default="native",
+                        help="native: the Rust runner on the fmi crate (default); fmpy: the paper's master on fmpy")
     args = parser.parse_args(argv)
     try:
         name, _, cases = read_definition(args.definition)
         out = pathlib.Path(args.out or ROOT / "target" / "sweep" / name)
-        ran = sweep(args.definition, out, args.scheduler, args.workers, args.batch, args.max_cases)
+        ran = sweep(args.definition, out, args.scheduler, args.workers, args.batch, args.max_cases, runner=args.runner)
     except SweepError as e:
         print(f"sweep: {e}", file=sys.stderr)
         return 2

@@ -177,3 +177,25 @@ def test_the_report_maps_the_grid_and_measures_i5_like_the_linear_theory(tmp_pat
     assert zv["design"] == "ZV" and int(zv["cases"]) == 6
     assert float(zv["linear_I5"]) == pytest.approx(0.0637, abs=5e-4)
     assert abs(float(zv["measured_I5"]) - float(zv["linear_I5"])) < 5e-3
+
+
+def test_the_native_runner_gives_the_fmpy_masters_rows(tmp_path):
+    """sweep-runner (Rust, the fmi crate) and the fmpy master: the same rows, bit for bit,
+    also the FMU's message of a refused case and of a rope beyond l_max."""
+    grid = definition(tmp_path, 'name = "runners"\n[axes]\nl = [1.9, 2.5, 30.0]\nshaper = ["none", "EI"]\ndrive = ["PD", "kinematic"]\nm = [7000.0, -5.0]\n')
+    native, fmpy = tmp_path / "native", tmp_path / "fmpy"
+    sweep.sweep(grid, native, workers=2, batch=6, progress=False, runner="native")
+    sweep.sweep(grid, fmpy, workers=2, batch=6, progress=False, runner="fmpy")
+    a, b = rows_by_case(native), rows_by_case(fmpy)
+    assert len(a) == 2 * 24 and a.keys() == b.keys()
+    for key in a:
+        for column, value in a[key].items():
+            other = b[key][column]
+            same = (value == other) or (isinstance(value, float) and np.isnan(value) and np.isnan(other))
+            assert same, (key, column, value, other)
+    assert sum(1 for r in a.values() if r["error"]) == 2 * 16  # m = -5 (12) and l = 30 (4 more)
+
+
+def test_an_unknown_runner_is_refused(tmp_path):
+    with pytest.raises(sweep.SweepError, match="unknown runner 'c'"):
+        sweep.sweep(definition(tmp_path), tmp_path / "out", runner="c")
