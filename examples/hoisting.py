@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from paper import G, front_door, load, start
+from paper import SHAPER_ITEMS, G, front_door, load, start
 
 L_START, L_END = 2.5, 1.9
 HOIST_SPEED = 0.2  # m/s, rope shortening
@@ -27,7 +27,6 @@ HOIST_START, HOIST_END = 5.0, 8.0
 BLEND = 0.2  # s, cosine blend centred on each end of the rope-speed ramp
 TARGET = (8.0, 4.0)  # the profile's move, m
 KINEMATIC = 3  # OverheadCrane `mode` item
-SHAPER_ITEMS = {"none": 1, "ZV": 2, "ZVD": 3, "EI": 6}
 # The communication step. The crane holds the shaped acceleration over a step, so each
 # of its corners moves by up to a step: the carts' final velocity carries an error of a
 # few a_max H (here below 1e-3 m/s) whatever the shaper. 2 ms keeps that small.
