@@ -128,7 +128,15 @@ def simulate(case, f_n=F_N_DESIGN, stop_time=STOP_TIME, extra=None, fmu_dir=None
         start(profile, dict(extra.get("MotionProfile", {})))
         start(shaper, {"shaper": SHAPER_ITEMS[case.shaper], "f_n": f_n, **extra.get("InputShaper", {})})
         start(crane, {"mode": DRIVES[case.drive], "l": case.l, "m": case.m, **extra.get("OverheadCrane", {})})
-        return record(case, profile, shaper, crane, stop_time)
+        try:
+            return record(case, profile, shaper, crane, stop_time)
+        except FMICallException:
+            # A step refused (fmi2Discard or fmi2Error): the FMU's own words.
+            for s in slaves:
+                said = "; ".join(text for status, _, text, _ in s.messages if status >= 2)
+                if said:
+                    raise StudyError(f"{s.path.name} stopped: {said}") from None
+            raise
     finally:
         for s in slaves:
             s.close()

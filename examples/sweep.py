@@ -18,11 +18,13 @@ for a case that failed. A sweep started again skips the cases already in the dat
 """
 
 import argparse
+import atexit
 import hashlib
 import itertools
 import json
 import os
 import pathlib
+import shutil
 import sys
 import tempfile
 import tomllib
@@ -40,6 +42,7 @@ EXAMPLES = ROOT / "examples"
 MASTER_MODULES = ("cosim.py", "shaper_closed_form.py", "paper.py", "sweep.py")
 FMUS = ("MotionProfile", "InputShaper", "OverheadCrane")
 RUNNER = "sweep-runner"  # the native runner's binary (cargo build --release -p sweep-runner)
+RUNNER_TIMEOUT = 120  # s a case at most: a case takes well under 1 s
 AXES = ("l", "m", "shaper", "drive", "f_n_error", "zeta", "V_tol", "X", "Y")
 DEFAULTS = {
     "l": paper.L_DESIGN,
@@ -70,7 +73,13 @@ def axis_values(name, spec):
         if missing or spec["steps"] < 1:
             raise SweepError(f"axis '{name}': a range needs from, to and steps >= 1 (got {spec})")
         return [float(v) for v in np.linspace(spec["from"], spec["to"], int(spec["steps"]))]
-    return list(spec) if isinstance(spec, list) else [spec]
+    values = list(spec) if isinstance(spec, list) else [spec]
+    if name in ("shaper", "drive"):
+        return values
+    try:  # 8 and 8.0 are one case
+        return [float(v) for v in values]
+    except (TypeError, ValueError):
+        raise SweepError(f"axis '{name}': the values must be numbers (got {values})") from None
 
 
 def read_definition(path):
@@ -88,15 +97,19 @@ def read_definition(path):
         for value in axis_values(name, axes.get(name, DEFAULTS[name])):
             if value not in allowed:
                 raise SweepError(f"axis '{name}': '{value}' is not one of {', '.join(allowed)}")
-    cases = [{**DEFAULTS, **dict(zip(names, combination))} for combination in itertools.product(*values)]
-    for case in cases:
-        case["case_id"] = case_id(case)
-    return definition.get("name", pathlib.Path(path).stem), definition.get("stop_time", paper.STOP_TIME), cases
+    stop_time = float(definition.get("stop_time", paper.STOP_TIME))
+    cases = {}
+    for combination in itertools.product(*values):
+        case = {**DEFAULTS, **dict(zip(names, combination))}
+        case["case_id"] = case_id(case, stop_time)
+        cases.setdefault(case["case_id"], case)  # a value given twice is one case
+    return definition.get("name", pathlib.Path(path).stem), stop_time, list(cases.values())
 
 
-def case_id(case):
-    """A stable id of the case's inputs: the same case always gets the same id."""
-    text = json.dumps({a: case[a] for a in AXES}, sort_keys=True)
+def case_id(case, stop_time):
+    """A stable id of the case's inputs and stop time: the same case always gets the same
+    id, and a changed stop time makes the rows of the old one not count."""
+    text = json.dumps({"stop_time": stop_time, **{a: case[a] for a in AXES}}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -107,10 +120,18 @@ _EXTRACTED = {}
 
 def fmu_folder(archives):
     """A folder with the .fmu files (and the native runner, if it travels with them),
-    written once per worker process and reused."""
+    written once per worker process and reused: in the dask worker's local directory,
+    which dask removes with the worker, or a temporary folder removed at exit."""
     key = hashlib.sha256(b"".join(archives[n] for n in sorted(archives))).hexdigest()
     if key not in _EXTRACTED:
-        folder = pathlib.Path(tempfile.mkdtemp(prefix="antisway-sweep-"))
+        try:
+            from distributed import get_worker
+
+            base = get_worker().local_directory
+        except (ImportError, ValueError):  # not on a dask worker
+            base = None
+        folder = pathlib.Path(tempfile.mkdtemp(prefix="antisway-sweep-", dir=base))
+        atexit.register(shutil.rmtree, folder, ignore_errors=True)
         for name in FMUS:
             (folder / f"{name}.fmu").write_bytes(archives[name])
         if RUNNER in archives:
@@ -174,15 +195,22 @@ def run_native(cases, folder, stop_time):
     import subprocess
 
     lines = "".join(json.dumps(native_case(c, stop_time)) + "\n" for c in cases)
-    done = subprocess.run(
-        [str(folder / RUNNER), str(folder)], input=lines, capture_output=True, text=True, check=False
-    )
+    try:
+        done = subprocess.run(
+            [str(folder / RUNNER), str(folder)], input=lines, capture_output=True, text=True,
+            check=False, timeout=RUNNER_TIMEOUT * len(cases),
+        )  # fmt: skip
+    except subprocess.TimeoutExpired:
+        raise SweepError(f"the native runner took over {RUNNER_TIMEOUT} s a case") from None
     if done.returncode != 0:
         raise SweepError(f"the native runner failed ({done.returncode}): {done.stderr.strip()}")
     by_id = {c["case_id"]: c for c in cases}
+    outcomes = [json.loads(line) for line in done.stdout.splitlines()]
+    if sorted(o["case_id"] for o in outcomes) != sorted(by_id):
+        said = "; ".join(o["error"] for o in outcomes if o["case_id"] not in by_id)
+        raise SweepError(f"the native runner did not answer every case of its batch: {said}")
     rows = []
-    for line in done.stdout.splitlines():
-        outcome = json.loads(line)
+    for outcome in outcomes:
         inputs = {a: by_id[outcome["case_id"]][a] for a in AXES}
         for k, axis in enumerate(("x", "y")):
             result = (outcome["axes"] or [{}, {}])[k]
@@ -270,7 +298,10 @@ def band_width(points, level=5.0):
     """The total width, in omega / omega_n, where the residual stays at or below `level` %:
     over the sampled (ratio, residual) points, linear between neighbours. For EI this is
     both lobes of its band (its residual at omega_n is its V_tol, 5 %)."""
-    points = sorted(points)
+    worst = {}
+    for ratio, value in points:  # several cases at one ratio: the worst of them
+        worst[ratio] = max(value, worst.get(ratio, value))
+    points = sorted(worst.items())
     width = 0.0
     for (r0, v0), (r1, v1) in zip(points, points[1:]):
         if v0 <= level and v1 <= level:
@@ -297,8 +328,13 @@ def report(out, rows):
     designs = sorted({r["shaper"] for r, _ in shaped}, key=list(paper.SHAPER_ITEMS).index)
     drives = sorted({r["drive"] for r, _ in shaped})
     written = []
+    def nominal(r):
+        # The maps show l x m with every other axis at its default (or its one value).
+        return all(r[a] == DEFAULTS[a] or len({q[a] for q, _ in shaped}) == 1
+                   for a in ("f_n_error", "zeta", "V_tol", "X", "Y"))  # fmt: skip
+
     for drive in drives:
-        cells = [(r, v) for r, v in shaped if r["drive"] == drive and r["f_n_error"] == 0.0]
+        cells = [(r, v) for r, v in shaped if r["drive"] == drive and nominal(r)]
         ls = sorted({r["l"] for r, _ in cells})
         ms = sorted({r["m"] for r, _ in cells})
         if len(ls) < 2 or len(ms) < 2 or not designs:
@@ -360,7 +396,7 @@ def report(out, rows):
 # ---- the engine ----------------------------------------------------------------------------
 
 
-def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None, progress=True, runner="fmpy"):
+def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None, progress=True, runner="native"):
     """Run every case of `definition` not yet in the dataset at `out` with `runner`
     (`fmpy`: the paper's master on fmpy; `native`: sweep-runner, the same master in Rust
     on the fmi crate); returns the number of cases run. `max_cases` stops after that many
@@ -399,7 +435,8 @@ def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
         client = Client(cluster)
     try:
-        shared = client.scatter(archives, broadcast=True)
+        # One object (a hashed key), not a dict, whose keys would name global dask keys.
+        [shared] = client.scatter([archives], broadcast=True)
         batches = [todo[i : i + batch] for i in range(0, len(todo), batch)]
         futures = [client.submit(run_batch, b, shared, stop_time, pure=False) for b in batches]
         bar = None
@@ -448,4 +485,9 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    # Run as the module `sweep`, not `__main__`: the tasks then reach the workers as
+    # references to this module (which they import, or get by Client.upload_file), and
+    # its per-worker folder cache is the workers' own.
+    import sweep as module
+
+    sys.exit(module.main())

@@ -192,7 +192,8 @@ pub struct Fmu3<M: Model> {
 }
 
 impl<M: Model> Fmu3<M> {
-    /// A new instance with the right token and the counting logger.
+    /// A new instance with the right token and the counting logger (logging on: with
+    /// loggingOn = false an FMI 3.0 FMU calls no logger at all).
     pub fn new() -> Self {
         let name = CString::new("fuzz3").unwrap();
         let token = CString::new(model_token::<M>()).unwrap();
@@ -202,7 +203,7 @@ impl<M: Model> Fmu3<M> {
             ffi3::instantiate_co_simulation::<M>(
                 name.as_ptr(),
                 token.as_ptr(),
-                false,
+                true,
                 false,
                 std::ptr::null_mut(),
                 Some(fmi3_logger),

@@ -16,8 +16,10 @@ use std::ffi::{c_char, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 /// Tags at the start of every instance and FMU state of this crate, to refuse pointers
-/// that are not ours, were freed, or are an instance where a state is expected (or the
-/// other way round) before using them.
+/// that are an instance where a state is expected (or the other way round), or of another
+/// model, before using them. A freed handle gets the tag FREED, which catches some
+/// double frees while the memory is not reused; nothing can make every stale pointer
+/// safe.
 const FREED: u64 = 0;
 
 /// What a handle holds, told by its tag.
@@ -33,20 +35,29 @@ impl<M: Model> Tagged for Snapshot<M> {
     const TAG: u64 = 0x416e_7469_5374_6174; // "AntiStat"
 }
 
+/// What every handle starts with: read on its own, through a raw pointer, before the
+/// pointer is taken for a handle of one kind, so that an instance passed as a state (or
+/// the other way round) is refused without a reference of the wrong size ever existing.
 #[repr(C)]
-struct Handle<T> {
+#[derive(Clone, Copy)]
+struct Header {
     tag: u64,
     model_identifier: &'static str,
+}
+
+#[repr(C)]
+struct Handle<T> {
+    header: Header,
     inner: T,
 }
 
 impl<T: Tagged> Handle<T> {
     fn boxed(model_identifier: &'static str, inner: T) -> *mut c_void {
-        Box::into_raw(Box::new(Self {
+        let header = Header {
             tag: T::TAG,
             model_identifier,
-            inner,
-        })) as *mut c_void
+        };
+        Box::into_raw(Box::new(Self { header, inner })) as *mut c_void
     }
 }
 
@@ -57,10 +68,14 @@ impl<T: Tagged> Handle<T> {
 /// state) that has not been freed; the tag check catches common misuse but cannot make
 /// an arbitrary pointer safe.
 unsafe fn handle<'a, M: Model, T: Tagged>(ptr: *mut c_void) -> Option<&'a mut Handle<T>> {
-    let handle = (ptr as *mut Handle<T>).as_mut()?;
+    if ptr.is_null() {
+        return None;
+    }
+    // Every handle of this crate begins with a Header, whatever it holds.
+    let header = std::ptr::read(ptr as *const Header);
     // The identifier is a static of this library: its address tells the model.
-    let ours = std::ptr::eq(handle.model_identifier, M::INTERFACE.model_identifier);
-    (handle.tag == T::TAG && ours).then_some(handle)
+    let ours = std::ptr::eq(header.model_identifier, M::INTERFACE.model_identifier);
+    (header.tag == T::TAG && ours).then(|| &mut *(ptr as *mut Handle<T>))
 }
 
 /// A new instance handle for the master.
@@ -74,7 +89,7 @@ pub fn new_instance<M: Model>(instance: Instance<M>) -> *mut c_void {
 /// `c` must be null or an instance of this model that has not been freed.
 pub unsafe fn free_instance<M: Model>(c: *mut c_void) {
     if let Some(h) = handle::<M, Instance<M>>(c) {
-        h.tag = FREED;
+        h.header.tag = FREED;
         drop(Box::from_raw(h as *mut Handle<Instance<M>>));
     }
 }
@@ -359,7 +374,7 @@ pub unsafe fn free_fmu_state<M: Model>(
             return Ok(());
         }
         let h = handle::<M, Snapshot<M>>(*slot).ok_or_else(|| not_a_state(name))?;
-        h.tag = FREED;
+        h.header.tag = FREED;
         drop(Box::from_raw(h as *mut Handle<Snapshot<M>>));
         *slot = std::ptr::null_mut();
         Ok(())

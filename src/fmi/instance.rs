@@ -404,7 +404,12 @@ impl<M: Model> Instance<M> {
                 if e.severity == Severity::Discard {
                     self.now.state = State::StepFailed;
                 }
-                Err(e.into())
+                // The model's message, as the API function that failed.
+                let named = ModelError {
+                    message: format!("{name}: {}", e.message),
+                    ..e
+                };
+                Err(named.into())
             }
         }
     }
@@ -584,7 +589,7 @@ fn refusal<M: Model>(v: &Variable, value: Value) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::logging::Sink;
+    use crate::fmi::logging::{Defaults, Sink};
     use crate::fmus::motion_profile::{vr, MotionProfile};
     use crate::fmus::overhead_crane::{self, OverheadCrane};
     use std::ffi::CStr;
@@ -598,7 +603,7 @@ mod tests {
 
     fn instance<M: Model>() -> Instance<M> {
         Instance::new(
-            Logger::new(Box::new(Silent), false),
+            Logger::new(Box::new(Silent), false, Defaults::StatusAlways),
             false,
             "{token}".into(),
         )

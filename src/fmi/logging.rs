@@ -59,6 +59,18 @@ pub trait Sink: std::fmt::Debug {
 pub struct Logger {
     sink: Box<dyn Sink>,
     enabled: [bool; LOG_CATEGORIES.len()],
+    status_by_default: bool,
+}
+
+/// Which categories are on before SetDebugLogging.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Defaults {
+    /// FMI 2.0: the status categories (Discard, Error, Fatal) always, the debug ones as
+    /// `loggingOn` says.
+    StatusAlways,
+    /// FMI 3.0: with `loggingOn = false` no logging at all; the logMessage callback is
+    /// not called.
+    AsLoggingOn,
 }
 
 /// The status each category reports.
@@ -70,20 +82,21 @@ const STATUS_OF_CATEGORY: [Status; LOG_CATEGORIES.len()] =
 pub struct UnknownCategory(pub String);
 
 impl Logger {
-    /// A logger that sends to `sink`; debug categories follow `logging_on`.
-    pub fn new(sink: Box<dyn Sink>, logging_on: bool) -> Self {
+    /// A logger that sends to `sink`, its categories on as `defaults` and `logging_on` say.
+    pub fn new(sink: Box<dyn Sink>, logging_on: bool, defaults: Defaults) -> Self {
         let mut logger = Self {
             sink,
             enabled: [false; LOG_CATEGORIES.len()],
+            status_by_default: defaults == Defaults::StatusAlways,
         };
         logger.reset(logging_on);
         logger
     }
 
-    /// Back to the defaults: status categories on, debug categories as `logging_on`.
+    /// Back to the defaults (of the API's [`Defaults`]) for `logging_on`.
     pub fn reset(&mut self, logging_on: bool) {
         for (on, c) in self.enabled.iter_mut().zip(LOG_CATEGORIES) {
-            *on = c.on_by_default || logging_on;
+            *on = (c.on_by_default && self.status_by_default) || logging_on;
         }
     }
 

@@ -11,7 +11,7 @@ use super::sys::*;
 use crate::fmi::c_api::{self, category_names, out, slice};
 use crate::fmi::instance::{CallError, Instance, Status};
 use crate::fmi::interface::{BaseType, FmiVersion, ValueReference};
-use crate::fmi::logging::{self, Logger, Sink};
+use crate::fmi::logging::{self, Defaults, Logger, Sink};
 use crate::fmi::model::Model;
 use crate::fmi::values::{Value, Values};
 use std::ffi::{c_char, CStr, CString};
@@ -100,7 +100,7 @@ pub unsafe fn instantiate<M: Model>(
         environment: functions.componentEnvironment,
         instance_name: logging::c_string(&name),
     };
-    let logger = Logger::new(Box::new(sink), logging_on != 0);
+    let logger = Logger::new(Box::new(sink), logging_on != 0, Defaults::StatusAlways);
     let model_identifier = M::INTERFACE.model_identifier;
     let result = catch_unwind(AssertUnwindSafe(|| {
         let expected = M::INTERFACE
@@ -160,7 +160,7 @@ pub unsafe fn set_debug_logging<M: Model>(
 /// fmi2SetupExperiment.
 ///
 /// # Safety
-/// As for [`handle`].
+/// As for [`c_api::call`].
 pub unsafe fn setup_experiment<M: Model>(
     c: fmi2Component,
     start_time: fmi2Real,
@@ -177,7 +177,7 @@ pub unsafe fn setup_experiment<M: Model>(
 /// fmi2EnterInitializationMode.
 ///
 /// # Safety
-/// As for [`handle`].
+/// As for [`c_api::call`].
 pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     status::<M>(
         c,
@@ -190,7 +190,7 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 /// fmi2ExitInitializationMode.
 ///
 /// # Safety
-/// As for [`handle`].
+/// As for [`c_api::call`].
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     status::<M>(
         c,
@@ -203,7 +203,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status
 /// fmi2Terminate.
 ///
 /// # Safety
-/// As for [`handle`].
+/// As for [`c_api::call`].
 pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     status::<M>(c, Function::Terminate, "fmi2Terminate", |i| i.terminate())
 }
@@ -211,7 +211,7 @@ pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
 /// fmi2Reset.
 ///
 /// # Safety
-/// As for [`handle`].
+/// As for [`c_api::call`].
 pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
     status::<M>(c, Function::Reset, "fmi2Reset", |i| i.reset())
 }
@@ -444,7 +444,7 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
 /// fmi2DoStep.
 ///
 /// # Safety
-/// As for [`handle`].
+/// As for [`c_api::call`].
 pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real) -> fmi2Status {
     const NAME: &str = "fmi2DoStep";
     status::<M>(c, Function::DoStep, NAME, |i| i.do_step(NAME, t, h))

@@ -14,7 +14,7 @@ use super::sys::*;
 use crate::fmi::c_api::{self, category_names, out, slice, slice_mut};
 use crate::fmi::instance::{CallError, CallResult, Instance, Status};
 use crate::fmi::interface::{BaseType, FmiVersion};
-use crate::fmi::logging::{self, Logger, Sink};
+use crate::fmi::logging::{self, Defaults, Logger, Sink};
 use crate::fmi::model::Model;
 use crate::fmi::values::{Value, Values};
 use std::ffi::CStr;
@@ -82,7 +82,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
         callback: log_message,
         environment,
     };
-    let logger = Logger::new(Box::new(sink), logging_on);
+    let logger = Logger::new(Box::new(sink), logging_on, Defaults::AsLoggingOn);
     let name = c_api::string(instance_name)
         .unwrap_or_default()
         .into_owned();
@@ -139,7 +139,7 @@ pub unsafe fn instantiate_other<M: Model>(
     );
     // A panic here could only come from formatting; nothing may cross the C ABI.
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        Logger::new(Box::new(sink), logging_on).log(logging::ERROR, &message)
+        Logger::new(Box::new(sink), logging_on, Defaults::AsLoggingOn).log(logging::ERROR, &message)
     }));
     std::ptr::null_mut()
 }

@@ -410,11 +410,11 @@ impl Model for OverheadCrane {
             .advance(h, &drive_inputs(values))
             .map_err(|e| match e {
                 CraneError::Integration(_) => ModelError::discard(format!(
-                "fmi2DoStep from t = {t} over h = {h}: {e}; the crane keeps its state at t = {t}: \
+                "the step from t = {t} over h = {h}: {e}; the crane keeps its state at t = {t}: \
                  restore an FMU state to retry (smaller step, tighter tolerance or other inputs)"
             )),
                 // A bad input or a rope limit: the master must change its inputs.
-                _ => ModelError::error(format!("fmi2DoStep from t = {t}: {e}")),
+                _ => ModelError::error(format!("the step from t = {t}: {e}")),
             })
     }
 
@@ -587,7 +587,7 @@ mod tests {
         assert_eq!(err.severity, Severity::Error);
         assert!(
             err.message
-                .starts_with("fmi2DoStep from t = 0: l_rope would leave"),
+                .starts_with("the step from t = 0: l_rope would leave"),
             "{}",
             err.message
         );

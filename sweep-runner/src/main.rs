@@ -1,6 +1,7 @@
 //! The native per-case runner of the sweep (`scripts/sweep --runner native`): the master
-//! of examples/paper.py (`paper.record`: a fixed-step Gauss-Seidel loop MotionProfile ->
-//! InputShaper -> OverheadCrane, the same calls in the same order) over the three FMI 2.0
+//! of examples/paper.py (`paper.simulate`: parameters in the same order, then
+//! `paper.record`'s fixed-step Gauss-Seidel loop MotionProfile -> InputShaper ->
+//! OverheadCrane with the same calls in the same order) over the three FMI 2.0
 //! FMUs, loaded once with the `fmi` crate, a real FMI importer. It gives the fmpy master's
 //! numbers bit for bit (`tests/python/test_sweep.py`), many times faster.
 //!
@@ -62,17 +63,20 @@ struct Outcome {
     error: Option<String>,
 }
 
-/// Error messages of the FMUs (the `fmi` crate hands them to the `log` crate).
+/// Messages of the FMUs with status Discard or worse (the `fmi` crate hands them to the
+/// `log` crate: Error for fmi2Error and fmi2Fatal, Trace for fmi2Discard).
 static ERRORS: Mutex<Vec<String>> = Mutex::new(Vec::new());
 
 struct Collect;
 
 impl log::Log for Collect {
     fn enabled(&self, metadata: &log::Metadata) -> bool {
-        metadata.level() == log::Level::Error
+        matches!(metadata.level(), log::Level::Error | log::Level::Trace)
     }
     fn log(&self, record: &log::Record) {
-        if self.enabled(record.metadata()) {
+        // fmi-sys forwards the FMU's own messages from its C logger as module "logger";
+        // the fmi crate's trace of its own work is not one of them.
+        if self.enabled(record.metadata()) && record.module_path() == Some("logger") {
             ERRORS.lock().unwrap().push(record.args().to_string());
         }
     }
@@ -85,7 +89,8 @@ fn refused(fmu: &str, what: &str) -> String {
     format!("{fmu}.fmu {what}: {said}")
 }
 
-/// An initialized instance with `reals` and `items` set, or the FMU's refusal.
+/// An initialized instance with `items` and then `reals` set (paper.simulate's order), or
+/// the FMU's refusal.
 fn start(
     import: &Fmi2Import,
     fmu: &str,
@@ -98,11 +103,11 @@ fn start(
         .map_err(|e| format!("{fmu}: {e}"))?;
     i.setup_experiment(None, 0.0, None).map_err(fail)?;
     i.enter_initialization_mode().map_err(fail)?;
-    for &(vr, v) in reals {
-        i.set_real(&[vr], &[v]).map_err(fail)?;
-    }
     for &(vr, v) in items {
         i.set_integer(&[vr], &[v]).map_err(fail)?;
+    }
+    for &(vr, v) in reals {
+        i.set_real(&[vr], &[v]).map_err(fail)?;
     }
     i.exit_initialization_mode().map_err(fail)?;
     Ok(i)
@@ -210,7 +215,7 @@ fn run(fmus: &Fmus, case: &Case) -> Result<[Axis; 2], String> {
 
 fn main() {
     log::set_logger(&Collect).expect("the only logger");
-    log::set_max_level(log::LevelFilter::Error);
+    log::set_max_level(log::LevelFilter::Trace);
     let Some(dir) = std::env::args().nth(1) else {
         eprintln!("usage: sweep-runner FMU_DIR < cases.jsonl > results.jsonl");
         std::process::exit(2);

@@ -119,7 +119,7 @@ def test_a_failing_step_is_discarded_and_the_master_rolls_back(master):
     assert e.value.status == FMI2_DISCARD
     (status, category, text, _), = m.messages
     assert (status, category) == (FMI2_DISCARD, "logStatusDiscard")
-    assert f"fmi2DoStep from t = {t:g} over h = {h:g}" in text and "NaN or infinite" in text
+    assert f"fmi2DoStep: the step from t = {t:g} over h = {h:g}" in text and "NaN or infinite" in text
     assert m.slave.getRealStatus(FMI2_LAST_SUCCESSFUL_TIME) == pytest.approx(t, abs=1e-12)
     assert m.real(*STATE) == before
     with pytest.raises(FMICallException):

@@ -147,7 +147,7 @@ def test_a_hoist_that_would_cross_l_min_is_an_error_and_keeps_the_state(master):
     (status, category, text, _), = m.errors()
     assert category == "logStatusError"
     assert "l_rope would leave [l_min, l_max] = [1, 20] m" in text
-    assert "0.75 m at t = 3.5 s" in text and "fmi2DoStep from t = 2" in text
+    assert "0.75 m at t = 3.5 s" in text and "fmi2DoStep: the step from t = 2" in text
     assert "stop hoisting (l_dot = 0) before the rope reaches l_min or l_max" in text
     assert m.real(*STATE, "l_rope", "f_pendulum", "T_rope", "E") == before
 
