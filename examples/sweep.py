@@ -42,6 +42,7 @@ EXAMPLES = ROOT / "examples"
 MASTER_MODULES = ("cosim.py", "shaper_closed_form.py", "paper.py", "sweep.py")
 FMUS = ("MotionProfile", "InputShaper", "OverheadCrane")
 RUNNER = "sweep-runner"  # the native runner's binary (cargo build --release -p sweep-runner)
+DIGEST = "digest"  # the archives' hash, computed once by the client, keys the worker's folder
 RUNNER_TIMEOUT = 120  # s a case at most: a case takes well under 1 s
 AXES = ("l", "m", "shaper", "drive", "f_n_error", "zeta", "V_tol", "X", "Y")
 DEFAULTS = {
@@ -122,7 +123,7 @@ def fmu_folder(archives):
     """A folder with the .fmu files (and the native runner, if it travels with them),
     written once per worker process and reused: in the dask worker's local directory,
     which dask removes with the worker, or a temporary folder removed at exit."""
-    key = hashlib.sha256(b"".join(archives[n] for n in sorted(archives))).hexdigest()
+    key = archives[DIGEST]
     if key not in _EXTRACTED:
         try:
             from distributed import get_worker
@@ -141,6 +142,14 @@ def fmu_folder(archives):
     return _EXTRACTED[key]
 
 
+def row(case, axis, result=None, error=None):
+    """One row of the dataset: the case's inputs, and the axis's result (residual_deg,
+    max_swing_deg, move_time_s) or NaN with the error that stopped the case."""
+    missing = {"residual_deg": np.nan, "max_swing_deg": np.nan, "move_time_s": np.nan}
+    return {"case_id": case["case_id"], "axis": axis, **{a: case[a] for a in AXES},
+            **(result or missing), "error": error}  # fmt: skip
+
+
 def run_case(case, fmu_dir, stop_time):
     """The rows (one per axis) of one case, or rows carrying the failure's message."""
     plant = paper.Case(case["shaper"], case["drive"], l=case["l"], m=case["m"])
@@ -149,25 +158,19 @@ def run_case(case, fmu_dir, stop_time):
         "InputShaper": {"zeta": case["zeta"], "V_tol": case["V_tol"]},
     }
     f_n = paper.F_N_DESIGN * (1.0 + case["f_n_error"])
-    inputs = {a: case[a] for a in AXES}
     try:
         run = paper.simulate(plant, f_n=f_n, stop_time=stop_time, extra=extra, fmu_dir=fmu_dir)
     except (paper.StudyError, FMICallException) as e:  # a failed case is a row, not the end
-        message = str(e) or type(e).__name__
-        return [
-            {"case_id": case["case_id"], "axis": axis, **inputs, "residual_deg": np.nan,
-             "max_swing_deg": np.nan, "move_time_s": np.nan, "error": message}
-            for axis in ("x", "y")
-        ]  # fmt: skip
+        return [row(case, axis, error=str(e) or type(e).__name__) for axis in ("x", "y")]
     rows = []
     for k, axis in enumerate(("x", "y")):
         m = run.metrics(k)
-        rows.append(
-            {"case_id": case["case_id"], "axis": axis, **inputs,
-             "residual_deg": float(np.degrees(m["residual"])),
-             "max_swing_deg": float(np.degrees(m["max_swing"])),
-             "move_time_s": float(run.reference_end), "error": None}
-        )  # fmt: skip
+        result = {
+            "residual_deg": float(np.degrees(m["residual"])),
+            "max_swing_deg": float(np.degrees(m["max_swing"])),
+            "move_time_s": float(run.reference_end),
+        }
+        rows.append(row(case, axis, result))
     return rows
 
 
@@ -211,15 +214,10 @@ def run_native(cases, folder, stop_time):
         raise SweepError(f"the native runner did not answer every case of its batch: {said}")
     rows = []
     for outcome in outcomes:
-        inputs = {a: by_id[outcome["case_id"]][a] for a in AXES}
+        case = by_id[outcome["case_id"]]
         for k, axis in enumerate(("x", "y")):
-            result = (outcome["axes"] or [{}, {}])[k]
-            rows.append(
-                {"case_id": outcome["case_id"], "axis": axis, **inputs,
-                 "residual_deg": result.get("residual_deg", np.nan),
-                 "max_swing_deg": result.get("max_swing_deg", np.nan),
-                 "move_time_s": result.get("move_time_s", np.nan), "error": outcome["error"]}
-            )  # fmt: skip
+            result = outcome["axes"][k] if outcome["axes"] else None
+            rows.append(row(case, axis, result, outcome["error"]))
     return rows
 
 
@@ -396,18 +394,9 @@ def report(out, rows):
 # ---- the engine ----------------------------------------------------------------------------
 
 
-def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None, progress=True, runner="native"):
-    """Run every case of `definition` not yet in the dataset at `out` with `runner`
-    (`fmpy`: the paper's master on fmpy; `native`: sweep-runner, the same master in Rust
-    on the fmi crate); returns the number of cases run. `max_cases` stops after that many
-    new cases (a partial sweep)."""
-    from dask.distributed import Client, LocalCluster, as_completed
-
-    name, stop_time, cases = read_definition(definition)
-    done = done_ids(out)
-    todo = [c for c in cases if c["case_id"] not in done]
-    if max_cases is not None:
-        todo = todo[:max_cases]
+def shipment(runner):
+    """What travels to the workers for `runner`: the .fmu files, the native runner's
+    binary where it runs the cases, and their hash (computed here, once)."""
     archives = {}
     for fmu in FMUS:
         path = paper.FMU_DIR / f"{fmu}.fmu"
@@ -421,6 +410,23 @@ def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None
         archives[RUNNER] = binary.read_bytes()
     elif runner != "fmpy":
         raise SweepError(f"unknown runner '{runner}': the runners are fmpy and native")
+    archives[DIGEST] = hashlib.sha256(b"".join(archives[n] for n in sorted(archives))).hexdigest()
+    return archives
+
+
+def sweep(definition, out, scheduler=None, workers=None, batch=4, max_cases=None, progress=True, runner="native"):
+    """Run every case of `definition` not yet in the dataset at `out` with `runner`
+    (`fmpy`: the paper's master on fmpy; `native`: sweep-runner, the same master in Rust
+    on the fmi crate); returns the number of cases run. `max_cases` stops after that many
+    new cases (a partial sweep)."""
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    name, stop_time, cases = read_definition(definition)
+    done = done_ids(out)
+    todo = [c for c in cases if c["case_id"] not in done]
+    if max_cases is not None:
+        todo = todo[:max_cases]
+    archives = shipment(runner)
     if not todo:
         print(f"{name}: all {len(cases)} cases are in {out} already")
         return 0

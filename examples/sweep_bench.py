@@ -13,7 +13,6 @@ import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
-import paper  # noqa: E402
 import sweep  # noqa: E402
 
 
@@ -26,13 +25,10 @@ def grid(cases, folder):
 
 def per_worker(cases, folder):
     """Cases/s of run_batch in this process, for each runner, on the same cases."""
-    archives = {f: (paper.FMU_DIR / f"{f}.fmu").read_bytes() for f in sweep.FMUS}
     _, stop_time, todo = sweep.read_definition(grid(cases, folder))
     rates = {}
     for runner in ("fmpy", "native"):
-        shipped = dict(archives)
-        if runner == "native":
-            shipped[sweep.RUNNER] = (sweep.ROOT / "target" / "release" / sweep.RUNNER).read_bytes()
+        shipped = sweep.shipment(runner)
         sweep.run_batch(todo[:1], shipped, stop_time)  # warm up: the folder, the imports
         start = time.perf_counter()
         sweep.run_batch(todo, shipped, stop_time)

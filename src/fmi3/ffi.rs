@@ -281,15 +281,15 @@ unsafe fn set<M: Model, T: Copy>(
         scalars(name, n, n_values)?;
         let vrs = slice(vr, n, name, "valueReferences[]")?;
         let given = slice(values, n, name, "values[]")?;
-        let mut converted = Vec::with_capacity(n);
+        // Every value converts (checked here, without allocating on this hot path)
+        // before the instance checks and stores them; converting is cheap and pure.
         for (&vr, &v) in vrs.iter().zip(given) {
-            converted.push(
-                convert(v).map_err(|why| {
-                    CallError::Error(format!("{name}: value reference {vr}: {why}"))
-                })?,
-            );
+            convert(v)
+                .map_err(|why| CallError::Error(format!("{name}: value reference {vr}: {why}")))?;
         }
-        i.set(name, accepted, vrs, |k| converted[k])
+        i.set(name, accepted, vrs, |k| {
+            convert(given[k]).expect("every value converted above")
+        })
     })
 }
 

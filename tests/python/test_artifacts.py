@@ -69,9 +69,10 @@ def test_fmpy_validates_the_fmu_and_sees_both_platforms(name):
     assert set(supported_platforms(str(fmu_path(name)))) >= set(PLATFORMS)
 
 
-def elf_exports(path):
+def elf_exports(path, nm="nm"):
+    """The dynamic symbols an ELF library defines (`nm` of its architecture)."""
     listing = subprocess.run(
-        ["nm", "-D", "--defined-only", path], check=True, capture_output=True, text=True
+        [nm, "-D", "--defined-only", path], check=True, capture_output=True, text=True
     ).stdout
     return {line.split()[-1] for line in listing.splitlines() if line.strip()}
 

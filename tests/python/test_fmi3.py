@@ -80,17 +80,6 @@ def test_archive_holds_the_description_one_library_per_platform_and_the_document
         assert f"<li>{platform}: <code>{library(name, platform)}</code></li>" in documentation
 
 
-def aarch64_exports(path):
-    listing = subprocess_run(["aarch64-linux-gnu-nm", "-D", "--defined-only", path])
-    return {line.split()[-1] for line in listing.splitlines() if line.strip()}
-
-
-def subprocess_run(command):
-    import subprocess
-
-    return subprocess.run(command, check=True, capture_output=True, text=True).stdout
-
-
 @pytest.mark.parametrize("platform", PLATFORMS)
 @pytest.mark.parametrize("name", FMUS)
 def test_library_exports_exactly_the_fmi3_functions(name, platform, tmp_path):
@@ -99,7 +88,7 @@ def test_library_exports_exactly_the_fmi3_functions(name, platform, tmp_path):
         path = z.extract(library(name, platform), tmp_path)
     exports = {
         "x86_64-linux": elf_exports,
-        "aarch64-linux": aarch64_exports,
+        "aarch64-linux": lambda p: elf_exports(p, "aarch64-linux-gnu-nm"),
         "x86_64-windows": lambda p: pe_tables(p)[0],
     }[platform](path)
     assert exports - FMI3_FUNCTIONS == set(), "exported beyond FMI 3.0"
