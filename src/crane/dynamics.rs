@@ -30,7 +30,6 @@ use super::params::CraneParams;
 use super::rope::Rope;
 use super::state::State;
 use crate::math;
-use nalgebra::{Matrix4, Vector2, Vector4};
 
 /// The generalized accelerations and the drive forces that go with them.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,55 +40,98 @@ pub struct Accelerations {
     pub force: [f64; 2],
 }
 
-/// Mass matrix `M(q, l)` and the velocity-, gravity- and hoisting-dependent generalized
-/// forces `Q + Q_h` at one state.
+/// The equations of motion at one state, in the block form that solves them by hand.
+///
+/// `M = [[A, B], [B^T, D]]` with the carts' block `A = diag(M_x + m, M_y + m)`, the
+/// pendulum block `D = diag(m l^2 cy^2, m l^2)` and the coupling
+/// `B = m l [[cx cy, -sx sy], [0, cy]]`. As `D` is diagonal, the pendulum rows give
+/// `theta'' = D^-1 (Q_p - B^T a)` for any cart accelerations `a`, and substituting that
+/// into the cart rows leaves the 2x2 Schur complement
+/// `S = A - B D^-1 B^T = [[M_x + m - m (cx^2 + sx^2 sy^2), m sx sy cy], [., M_y + m - m cy^2]]`
+/// (symmetric, positive definite with `M`). Nothing is inverted but `l cy` and `l`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EquationsOfMotion {
-    mass: Matrix4<f64>,
-    bias: Vector4<f64>,
+    /// `sin`, `cos` of `theta_x` and of `theta_y`.
+    sx: f64,
+    cx: f64,
+    sy: f64,
+    cy: f64,
+    /// Payload mass and rope length.
+    m: f64,
+    l: f64,
+    /// The carts' masses with the payload, `M_x + m` and `M_y + m`.
+    cart_x: f64,
+    cart_y: f64,
+    /// `Q + Q_h` of the cart rows (without the drive forces).
+    bias_x: f64,
+    bias_y: f64,
+    /// The pendulum rows of `Q + Q_h` divided by `m l cy` and `m l` (DESIGN.md's scaling).
+    pendulum_x: f64,
+    pendulum_y: f64,
 }
 
 impl EquationsOfMotion {
-    /// Assemble `M` and `Q + Q_h` for the crane `p` with `rope` at state `s`.
+    /// Assemble the equations for the crane `p` with `rope` at state `s`.
     pub fn at(p: &CraneParams, rope: &Rope, s: &State) -> Self {
         let (m, l, g) = (p.m, rope.length, p.g);
         let (sx, cx) = math::sin_cos(s[2]);
         let (sy, cy) = math::sin_cos(s[3]);
         let (wx, wy) = (s[6], s[7]);
-        let ml = m * l;
-        #[rustfmt::skip]
-        let mass = Matrix4::new(
-            p.m_x + m,      0.0,        ml * cx * cy,         -ml * sx * sy,
-            0.0,            p.m_y + m,  0.0,                  ml * cy,
-            ml * cx * cy,   0.0,        ml * l * cy * cy,     0.0,
-            -ml * sx * sy,  ml * cy,    0.0,                  ml * l,
-        );
-        let bias = Vector4::new(
-            ml * (sx * cy * (wx * wx + wy * wy) + 2.0 * cx * sy * wx * wy),
-            ml * sy * wy * wy,
-            ml * cy * (2.0 * l * sy * wx * wy - g * sx),
-            -ml * (l * sy * cy * wx * wx + g * cx * sy),
-        );
         let (l_d, l_dd) = (rope.rate, rope.acceleration);
-        let hoisting = Vector4::new(
-            m * (l_dd * sx * cy + 2.0 * l_d * (cx * cy * wx - sx * sy * wy)),
-            m * (l_dd * sy + 2.0 * l_d * cy * wy),
-            2.0 * ml * l_d * cy * cy * wx,
-            2.0 * ml * l_d * wy,
-        );
         Self {
-            mass,
-            bias: bias - hoisting,
+            sx,
+            cx,
+            sy,
+            cy,
+            m,
+            l,
+            cart_x: p.m_x + m,
+            cart_y: p.m_y + m,
+            bias_x: m
+                * (l * (sx * cy * (wx * wx + wy * wy) + 2.0 * cx * sy * wx * wy)
+                    - l_dd * sx * cy
+                    - 2.0 * l_d * (cx * cy * wx - sx * sy * wy)),
+            bias_y: m * (l * sy * wy * wy - l_dd * sy - 2.0 * l_d * cy * wy),
+            pendulum_x: 2.0 * l * sy * wx * wy - g * sx - 2.0 * l_d * cy * wx,
+            pendulum_y: -(l * sy * cy * wx * wx + g * cx * sy) - 2.0 * l_d * wy,
         }
     }
 
-    /// Accelerations under drive forces `f = [f_x, f_y]` (a Cholesky solve of the full
-    /// system); `None` where `M` is not positive definite.
+    /// The angle accelerations `D^-1 (Q_p - B^T a)` when the carts accelerate at `a`.
+    fn angle_accelerations(&self, a: [f64; 2]) -> [f64; 2] {
+        let (sx, cx, sy, cy, l) = (self.sx, self.cx, self.sy, self.cy, self.l);
+        [
+            (self.pendulum_x - cx * a[0]) / (l * cy),
+            (self.pendulum_y + sx * sy * a[0] - cy * a[1]) / l,
+        ]
+    }
+
+    /// Whether `M` is positive definite: the pendulum block needs `l cy != 0`.
+    fn regular(&self) -> bool {
+        self.l * self.cy != 0.0
+    }
+
+    /// Accelerations under drive forces `f = [f_x, f_y]` (the 2x2 Schur complement solved
+    /// for the carts, then the pendulum rows); `None` where `M` is not positive definite.
     pub fn with_forces(&self, f: [f64; 2]) -> Option<Accelerations> {
-        let rhs = self.bias + Vector4::new(f[0], f[1], 0.0, 0.0);
-        let q_dd = self.mass.cholesky()?.solve(&rhs);
+        let (sx, cx, sy, cy, m) = (self.sx, self.cx, self.sy, self.cy, self.m);
+        let s_xx = self.cart_x - m * (cx * cx + sx * sx * sy * sy);
+        let s_xy = m * sx * sy * cy;
+        let s_yy = self.cart_y - m * cy * cy;
+        let det = s_xx * s_yy - s_xy * s_xy;
+        if !(self.regular() && det > 0.0 && s_xx > 0.0) {
+            return None;
+        }
+        // The cart rows less B D^-1 times the pendulum rows.
+        let g_x = self.bias_x + f[0] - m * (cx * self.pendulum_x - sx * sy * self.pendulum_y);
+        let g_y = self.bias_y + f[1] - m * cy * self.pendulum_y;
+        let a = [
+            (s_yy * g_x - s_xy * g_y) / det,
+            (s_xx * g_y - s_xy * g_x) / det,
+        ];
+        let [th_x, th_y] = self.angle_accelerations(a);
         Some(Accelerations {
-            q_dd: q_dd.into(),
+            q_dd: [a[0], a[1], th_x, th_y],
             force: f,
         })
     }
@@ -98,16 +140,19 @@ impl EquationsOfMotion {
     /// solved for the angle accelerations, and the cart rows give the forces that realise
     /// `a`. `None` where the pendulum block of `M` is not positive definite.
     pub fn with_cart_accelerations(&self, a: [f64; 2]) -> Option<Accelerations> {
-        let a = Vector2::new(a[0], a[1]);
-        let pendulum = self.mass.fixed_view::<2, 2>(2, 2).into_owned();
-        let coupling = self.mass.fixed_view::<2, 2>(2, 0);
-        let rhs = self.bias.fixed_rows::<2>(2) - coupling * a;
-        let th_dd = pendulum.cholesky()?.solve(&rhs);
-        let q_dd = Vector4::new(a[0], a[1], th_dd[0], th_dd[1]);
-        let force = self.mass.fixed_rows::<2>(0) * q_dd - self.bias.fixed_rows::<2>(0);
+        if !self.regular() {
+            return None;
+        }
+        let [th_x, th_y] = self.angle_accelerations(a);
+        let (sx, cx, sy, cy) = (self.sx, self.cx, self.sy, self.cy);
+        let ml = self.m * self.l;
+        let force = [
+            self.cart_x * a[0] + ml * (cx * cy * th_x - sx * sy * th_y) - self.bias_x,
+            self.cart_y * a[1] + ml * cy * th_y - self.bias_y,
+        ];
         Some(Accelerations {
-            q_dd: q_dd.into(),
-            force: force.into(),
+            q_dd: [a[0], a[1], th_x, th_y],
+            force,
         })
     }
 }

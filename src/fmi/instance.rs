@@ -124,30 +124,37 @@ impl<M: Model> Instance<M> {
         body: impl FnOnce(&mut Self) -> CallResult<T>,
     ) -> (Status, Option<T>) {
         if !allowed.contains(self.now.state) {
-            let message = format!(
-                "{name}: illegal call sequence: not allowed in state {}",
-                self.now.state.name()
-            );
-            return self.finish(Err(CallError::Error(message)));
+            return self.finish(Err(illegal_call(name, self.now.state)));
         }
         let outcome = body(self);
         self.finish(outcome)
     }
 
     /// The one place where errors become statuses, log messages and state changes.
+    #[inline]
     pub fn finish<T>(&mut self, outcome: CallResult<T>) -> (Status, Option<T>) {
         match outcome {
             Ok(value) => (Status::Ok, Some(value)),
-            Err(CallError::Discard(message)) => {
+            Err(error) => (self.fail(error), None),
+        }
+    }
+
+    /// The failing half of [`finish`](Self::finish): log, and move to the error state on
+    /// Error.
+    #[cold]
+    #[inline(never)]
+    fn fail(&mut self, error: CallError) -> Status {
+        match error {
+            CallError::Discard(message) => {
                 self.logger.log(logging::DISCARD, &message);
-                (Status::Discard, None)
+                Status::Discard
             }
-            Err(CallError::Error(message)) => {
+            CallError::Error(message) => {
                 self.logger.log(logging::ERROR, &message);
                 if self.now.state != State::Fatal {
                     self.now.state = State::Error;
                 }
-                (Status::Error, None)
+                Status::Error
             }
         }
     }
@@ -240,29 +247,46 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The variable `vr` if it exists and is of one of the `accepted` types. The check is
+    /// inlined into the Get and Set loops; the message is built out of line.
+    #[inline]
     fn variable(
         name: &str,
         vr: ValueReference,
         accepted: &[BaseType],
     ) -> CallResult<&'static Variable> {
+        match M::INTERFACE.variable(vr) {
+            Some(v) if accepted.contains(&v.kind.base_type()) => Ok(v),
+            found => Err(Self::variable_refused(name, vr, found, accepted)),
+        }
+    }
+
+    /// Why [`variable`](Self::variable) refused `vr`.
+    #[cold]
+    #[inline(never)]
+    fn variable_refused(
+        name: &str,
+        vr: ValueReference,
+        found: Option<&Variable>,
+        accepted: &[BaseType],
+    ) -> CallError {
         let interface = M::INTERFACE;
-        let v = interface.variable(vr).ok_or_else(|| {
-            CallError::Error(format!(
+        CallError::Error(match found {
+            None => format!(
                 "{name}: value reference {vr} does not exist; {} has value references 0 .. {}",
                 interface.model_identifier,
                 interface.variables.len().saturating_sub(1)
-            ))
-        })?;
-        if !accepted.contains(&v.kind.base_type()) {
-            let wanted: Vec<String> = accepted.iter().map(|b| format!("{b:?}")).collect();
-            return Err(CallError::Error(format!(
-                "{name}: value reference {vr} ({}) is of type {:?}, not {}",
-                v.name,
-                v.kind.base_type(),
-                wanted.join(" or ")
-            )));
-        }
-        Ok(v)
+            ),
+            Some(v) => {
+                let wanted: Vec<String> = accepted.iter().map(|b| format!("{b:?}")).collect();
+                format!(
+                    "{name}: value reference {vr} ({}) is of type {:?}, not {}",
+                    v.name,
+                    v.kind.base_type(),
+                    wanted.join(" or ")
+                )
+            }
+        })
     }
 
     /// A Get function: check `vrs` against the `accepted` types, bring the computed
@@ -304,6 +328,7 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    #[inline]
     fn check_settable(&self, name: &str, v: &Variable) -> CallResult {
         let state = self.now.state;
         let allowed = match v.causality {
@@ -316,13 +341,7 @@ impl<M: Model> Instance<M> {
         if allowed {
             Ok(())
         } else {
-            Err(CallError::Error(format!(
-                "{name}: {} ({:?}, {:?}) cannot be set in state {}",
-                v.name,
-                v.causality,
-                v.variability,
-                state.name()
-            )))
+            Err(not_settable(name, v, state))
         }
     }
 
@@ -535,6 +554,30 @@ fn read_bool(r: &mut StateReader<'_>) -> Result<bool, SnapshotError> {
 }
 
 /// [`refusal`] as the error of the API function `name`.
+/// The error of a call `name` that is not allowed in `state`.
+#[cold]
+#[inline(never)]
+fn illegal_call(name: &str, state: State) -> CallError {
+    CallError::Error(format!(
+        "{name}: illegal call sequence: not allowed in state {}",
+        state.name()
+    ))
+}
+
+/// Why `v` cannot be set in `state`.
+#[cold]
+#[inline(never)]
+fn not_settable(name: &str, v: &Variable, state: State) -> CallError {
+    CallError::Error(format!(
+        "{name}: {} ({:?}, {:?}) cannot be set in state {}",
+        v.name,
+        v.causality,
+        v.variability,
+        state.name()
+    ))
+}
+
+#[inline]
 fn check_value<M: Model>(name: &str, v: &Variable, value: Value) -> CallResult {
     refusal::<M>(v, value).map_err(|why| CallError::Error(format!("{name}: {why}")))
 }

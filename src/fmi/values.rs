@@ -127,6 +127,9 @@ impl Values {
     /// Move every Real input along its slope by `h` seconds, as the FMU extrapolates the
     /// inputs over a step.
     pub fn extrapolate_inputs(&mut self, h: f64) {
+        if self.slopes.iter().all(|&s| s == 0.0) {
+            return;
+        }
         for (slot, slope) in self.slots.iter_mut().zip(&self.slopes) {
             if let (Value::Real(v), true) = (slot, *slope != 0.0) {
                 *v += slope * h;

@@ -49,6 +49,8 @@ pub mod vr {
     pub const F_N_MIN: ValueReference = 14;
     /// `f_n_in`: the frequency to track, Hz.
     pub const F_N_IN: ValueReference = 15;
+    /// `duration_max`: the longest delay the shaper may need, s.
+    pub const DURATION_MAX: ValueReference = 16;
 }
 
 /// Design frequency of the paper's crane: sqrt(9.81 / 2.5) / (2 pi) Hz.
@@ -57,6 +59,10 @@ const ZETA_START: f64 = 0.0;
 const V_TOL_START: f64 = 0.05;
 /// The lowest tracked frequency by default: a pendulum of about 100 m.
 const F_N_MIN_START: f64 = 0.05;
+/// The longest delay by default: above the longest default design (ThreeHumpEI tracked
+/// down to `f_n_min` = 0.05 Hz, 40 s), and at a 1 ms step at most 60 000 input pieces
+/// (1.4 MB) per axis.
+const DURATION_MAX_START: f64 = 60.0;
 /// The level at which `I_5` measures the insensitivity.
 const INSENSITIVITY_LEVEL: f64 = 0.05;
 
@@ -84,7 +90,7 @@ pub static SHAPER_DESIGN: EnumerationType = EnumerationType {
     items: &SHAPER_ITEMS,
 };
 
-static VARIABLES: [Variable; 16] = [
+static VARIABLES: [Variable; 17] = [
     Variable::enumeration_parameter("shaper", vr::SHAPER, &SHAPER_DESIGN, 2, "Shaper design"),
     Variable::real_parameter("f_n", vr::F_N, F_N_START, "Design frequency of the mode to cancel (> 0)")
         .unit(Unit::HERTZ),
@@ -140,6 +146,13 @@ static VARIABLES: [Variable; 16] = [
         "Frequency to track (with track_frequency), >= f_n_min; over each step the shaper's frequency moves linearly to it",
     )
     .unit(Unit::HERTZ),
+    Variable::real_parameter(
+        "duration_max",
+        vr::DURATION_MAX,
+        DURATION_MAX_START,
+        "Longest delay the shaper may need (> 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused; it bounds the input history kept to duration_max / step pieces per axis",
+    )
+    .unit(Unit::SECOND),
 ];
 
 static INTERFACE: Interface = Interface {
@@ -269,10 +282,9 @@ pub struct InputShaper {
     summary: DesignSummary,
 }
 
-impl Model for InputShaper {
-    const INTERFACE: &'static Interface = &INTERFACE;
-
-    fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
+impl InputShaper {
+    /// The designs and filters from `values`, each parameter checked on its own.
+    fn build(values: &Values, start_time: f64) -> Result<Self, ModelError> {
         let kind = SHAPER_DESIGN.choice("shaper", &ShaperKind::ALL, values.integer(vr::SHAPER))?;
         let (f_n, zeta) = (values.real(vr::F_N), values.real(vr::ZETA));
         let shaper = design(kind, f_n, zeta, values.real(vr::V_TOL))?;
@@ -288,6 +300,49 @@ impl Model for InputShaper {
             time: start_time,
             summary,
         })
+    }
+
+    /// Refuse a shaper whose delays can exceed `duration_max`, naming what sets them.
+    fn check_duration(&self, values: &Values) -> Result<(), ModelError> {
+        let limit = positive("duration_max", values.real(vr::DURATION_MAX))?;
+        let refused = |longest: f64, why: String| {
+            ModelError::error(format!(
+                "{why}: its delays reach {longest} s, longer than duration_max = {limit} s. \
+                 The shaper keeps the input history of its longest delay; raise duration_max \
+                 if such a shaper is meant"
+            ))
+        };
+        match &self.filter {
+            Filter::Fixed { .. } if self.summary.duration > limit => Err(refused(
+                self.summary.duration,
+                format!("the design for f_n = {} Hz", values.real(vr::F_N)),
+            )),
+            Filter::Tracking { shaper, .. } if shaper.horizon() > limit => Err(refused(
+                shaper.horizon(),
+                format!(
+                    "the tracking shaper down to f_n_min = {} Hz",
+                    values.real(vr::F_N_MIN)
+                ),
+            )),
+            _ => Ok(()),
+        }
+    }
+}
+
+impl Model for InputShaper {
+    const INTERFACE: &'static Interface = &INTERFACE;
+
+    fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
+        let model = Self::build(values, start_time)?;
+        model.check_duration(values)?;
+        Ok(model)
+    }
+
+    /// Each value on its own: `duration_max` against the design waits for
+    /// fmi2ExitInitializationMode, so the parameters can be set in any order.
+    fn check_parameter(values: &Values) -> Result<(), ModelError> {
+        positive("duration_max", values.real(vr::DURATION_MAX))?;
+        Self::build(values, 0.0).map(|_| ())
     }
 
     fn calculate(&self, values: &mut Values) {

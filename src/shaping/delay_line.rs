@@ -6,7 +6,7 @@
 //! variable, gives the exact convolution. Only the pieces that a delay can still reach
 //! are kept: memory is bounded by the shaper duration over the smallest step.
 
-use super::history::InputHistory;
+use super::history::{InputHistory, SearchHints};
 use super::impulses::ImpulseSequence;
 
 /// A shaper applied to one signal.
@@ -14,12 +14,15 @@ use super::impulses::ImpulseSequence;
 pub struct DelayLine {
     shaper: ImpulseSequence,
     history: InputHistory,
+    /// Where each impulse's last search in the history ended.
+    hints: SearchHints,
 }
 
 impl DelayLine {
     /// A filter for `shaper` whose input has rested at `rest` before the first piece.
     pub fn new(shaper: ImpulseSequence, rest: f64) -> Self {
         Self {
+            hints: SearchHints::new(shaper.len()),
             shaper,
             history: InputHistory::new(rest),
         }
@@ -46,15 +49,17 @@ impl DelayLine {
         self.history.record(t, value, slope, self.shaper.duration());
     }
 
-    /// y(t) = sum_i A_i u(t - t_i), where `current` is the input at `t` itself.
+    /// y(t) = sum_i A_i u(t - t_i), where `current` is the input at `t` itself. Each
+    /// impulse's search starts where its last one ended, so a step costs O(1) per impulse.
     pub fn output(&self, t: f64, current: f64) -> f64 {
         self.shaper
             .iter()
-            .map(|(a, delay)| {
+            .enumerate()
+            .map(|(i, (a, delay))| {
                 let u = if delay == 0.0 {
                     current
                 } else {
-                    self.history.at(t - delay)
+                    self.hints.value_at(i, &self.history, t - delay)
                 };
                 a * u
             })

@@ -5,6 +5,7 @@
 //! rounded to a step.
 
 use crate::instant::tolerance as instant_tolerance;
+use std::cell::Cell;
 use std::collections::VecDeque;
 
 /// One piece of the input: from `start` on, u(s) = value + slope (s - start).
@@ -29,10 +30,21 @@ impl Piece {
 }
 
 /// An input's past: a rest value before the first piece, then the pieces, oldest first.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct InputHistory {
     rest: f64,
     pieces: VecDeque<Piece>,
+    /// How many pieces have been dropped from the front: a piece's absolute index is its
+    /// position plus this, so that search positions survive the dropping.
+    dropped: u64,
+}
+
+/// Two histories are equal when they hold the same input: the count of dropped pieces is
+/// bookkeeping.
+impl PartialEq for InputHistory {
+    fn eq(&self, other: &Self) -> bool {
+        self.rest == other.rest && self.pieces == other.pieces
+    }
 }
 
 impl InputHistory {
@@ -41,6 +53,7 @@ impl InputHistory {
         Self {
             rest,
             pieces: VecDeque::new(),
+            dropped: 0,
         }
     }
 
@@ -68,6 +81,7 @@ impl InputHistory {
     pub fn restore(&mut self, rest: f64, pieces: impl IntoIterator<Item = Piece>) {
         self.rest = rest;
         self.pieces = pieces.into_iter().collect();
+        self.dropped = 0;
     }
 
     /// From time `t` on (until the next call) the input is `value + slope (s - t)`.
@@ -82,7 +96,7 @@ impl InputHistory {
             Some(last) if t <= last.start + instant_tolerance(t) => *last = piece,
             _ => self.pieces.push_back(piece),
         }
-        drop_unreachable(&mut self.pieces, |p| p.start, t, horizon);
+        self.dropped += drop_unreachable(&mut self.pieces, |p| p.start, t, horizon) as u64;
     }
 
     /// The input at an earlier time `s`: on the piece that holds at `s` (a time within
@@ -92,6 +106,28 @@ impl InputHistory {
         let after = self
             .pieces
             .partition_point(|p| p.start <= s + instant_tolerance(s));
+        self.value_before(after, s)
+    }
+
+    /// [`at`](Self::at), searching from `cursor` (an absolute piece index where the last
+    /// search of this query stream ended) and leaving it where this one ends. The same
+    /// piece as the binary search of `at`, found in O(1) while queries move forward.
+    pub fn at_from(&self, s: f64, cursor: &mut u64) -> f64 {
+        let limit = s + instant_tolerance(s);
+        let len = self.pieces.len();
+        let mut after = (cursor.saturating_sub(self.dropped) as usize).min(len);
+        while after < len && self.pieces[after].start <= limit {
+            after += 1;
+        }
+        while after > 0 && self.pieces[after - 1].start > limit {
+            after -= 1;
+        }
+        *cursor = self.dropped + after as u64;
+        self.value_before(after, s)
+    }
+
+    /// The input at `s` when `after` pieces start at or before it.
+    fn value_before(&self, after: usize, s: f64) -> f64 {
         match after {
             0 => self.rest,
             k => self.pieces[k - 1].at(s),
@@ -104,18 +140,55 @@ impl InputHistory {
     }
 }
 
+/// Search positions in input histories, one per query stream (one impulse of a shaper on
+/// one signal), for [`InputHistory::at_from`]. A cache, not part of a filter's value:
+/// clones copy it and any two compare equal.
+#[derive(Debug, Clone, Default)]
+pub struct SearchHints(Vec<Cell<u64>>);
+
+impl SearchHints {
+    /// Hints for `streams` query streams.
+    pub fn new(streams: usize) -> Self {
+        Self((0..streams).map(|_| Cell::new(0)).collect())
+    }
+
+    /// `history` at time `s` for query stream `stream` (a binary search for a stream
+    /// without a hint).
+    pub fn value_at(&self, stream: usize, history: &InputHistory, s: f64) -> f64 {
+        match self.0.get(stream) {
+            Some(hint) => {
+                let mut cursor = hint.get();
+                let value = history.at_from(s, &mut cursor);
+                hint.set(cursor);
+                value
+            }
+            None => history.at(s),
+        }
+    }
+}
+
+impl PartialEq for SearchHints {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// Drop the oldest of `items` (ordered by their `start` time, each holding until the next
 /// one starts) that no time from `now - horizon` on falls into; the last one always stays.
+/// Returns how many were dropped.
 pub(super) fn drop_unreachable<T>(
     items: &mut VecDeque<T>,
     start: impl Fn(&T) -> f64,
     now: f64,
     horizon: f64,
-) {
+) -> usize {
     let oldest_needed = now - horizon - 2.0 * instant_tolerance(now);
+    let mut dropped = 0;
     while items.len() > 1 && start(&items[1]) < oldest_needed {
         items.pop_front();
+        dropped += 1;
     }
+    dropped
 }
 
 #[cfg(test)]
@@ -133,6 +206,38 @@ mod tests {
         assert_eq!(history.at(2.999), 5.0);
         assert_eq!(history.at(5.0), 2.0);
         assert_eq!(history.latest(), 1.0);
+    }
+
+    #[test]
+    fn a_search_from_a_cursor_finds_the_piece_of_the_binary_search() {
+        // Pieces every 0.01 s with a horizon of 1 s, queried at four delays that move
+        // forward with the pieces, at a delay that jumps back, and after a restore (the
+        // cursor then points past the pieces): every value equals `at`'s, bit for bit.
+        let mut history = InputHistory::new(0.5);
+        let delays = [0.0, 0.013, 0.5, 0.999];
+        let mut cursors = [0u64; 4];
+        for k in 0..2_000 {
+            let t = f64::from(k) * 0.01;
+            history.record(t, f64::from(k % 13), f64::from(k % 3) - 1.0, 1.0);
+            let now = t + 0.004;
+            for (cursor, d) in cursors.iter_mut().zip(delays) {
+                let s = now - d;
+                assert_eq!(
+                    history.at_from(s, cursor).to_bits(),
+                    history.at(s).to_bits()
+                );
+            }
+            let back = now - 0.9 * f64::from(k % 2);
+            assert_eq!(
+                history.at_from(back, &mut cursors[0]).to_bits(),
+                history.at(back).to_bits()
+            );
+        }
+        let pieces: Vec<Piece> = history.pieces().skip(50).collect();
+        history.restore(1.0, pieces);
+        let mut cursor = 1_000_000;
+        assert_eq!(history.at_from(19.0, &mut cursor), history.at(19.0));
+        assert_eq!(history.at_from(-1.0, &mut cursor), 1.0);
     }
 
     #[test]

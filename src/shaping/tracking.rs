@@ -19,7 +19,7 @@
 
 use std::fmt;
 
-use super::history::InputHistory;
+use super::history::{InputHistory, SearchHints};
 use super::impulses::ImpulseSequence;
 use super::phase_clock::PhaseClock;
 use crate::validation::{check, RangeError};
@@ -79,7 +79,13 @@ pub struct TrackingShaper {
     form: Form,
     min_frequency: f64,
     clock: PhaseClock,
+    /// Where each impulse's last search ended, per signal (up to [`HINTED_SIGNALS`]).
+    hints: SearchHints,
 }
+
+/// Signals per shaper whose searches keep a hint (the two axes of a crane); more are
+/// searched by bisection.
+const HINTED_SIGNALS: usize = 2;
 
 impl TrackingShaper {
     /// Track `shaper`, designed for `design_frequency` (Hz), from time `start` on, where the
@@ -100,6 +106,7 @@ impl TrackingShaper {
         check_frequency(frequency, min_frequency)?;
         Ok(Self {
             amplitudes: shaper.amplitudes.clone(),
+            hints: SearchHints::new(phases.len() * HINTED_SIGNALS),
             phases,
             form,
             min_frequency,
@@ -146,7 +153,7 @@ impl TrackingShaper {
     ) -> [f64; N] {
         let frequency_now = self.clock.frequency();
         let mut y = [0.0; N];
-        for (&a, &phase) in self.amplitudes.iter().zip(&self.phases) {
+        for (k, (&a, &phase)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
             if phase == 0.0 {
                 for (y, u) in y.iter_mut().zip(current) {
                     *y += a * u;
@@ -158,8 +165,13 @@ impl TrackingShaper {
                 Form::Plain => 1.0,
                 Form::Jacobian => frequency_now / lagged.frequency,
             };
-            for (y, history) in y.iter_mut().zip(histories) {
-                *y += a * weight * history.at(lagged.time);
+            for (j, (y, history)) in y.iter_mut().zip(histories).enumerate() {
+                let stream = if j < HINTED_SIGNALS {
+                    k * HINTED_SIGNALS + j
+                } else {
+                    usize::MAX
+                };
+                *y += a * weight * self.hints.value_at(stream, history, lagged.time);
             }
         }
         y

@@ -166,3 +166,40 @@ def test_debug_logging_traces_calls_and_refuses_unknown_categories(master):
     with pytest.raises(FMICallException):
         m.slave.setDebugLogging(True, ["noSuchCategory"])
     assert any("noSuchCategory" in t for _, _, t, _ in m.errors())
+
+
+@pytest.mark.parametrize(
+    "parameters, names",
+    [
+        # ZV at 1e-6 Hz lasts 0.5 / 1e-6 = 5e5 s: at 1 ms steps 5e8 input pieces per axis.
+        ({"shaper": ITEMS["ZV"], "f_n": 1e-6}, "f_n = 0.000001 Hz"),
+        # Tracked ZVD reaches phase 1 / f_n_min = 1e4 s at f_n_min = 1e-4 Hz.
+        ({"shaper": ITEMS["ZVD"], "track_frequency": True, "f_n_min": 1e-4}, "f_n_min = 0.0001 Hz"),
+    ],
+)
+def test_a_shaper_longer_than_duration_max_is_refused_at_exit(master, parameters, names):
+    # Each value is accepted as it is set (duration_max may still be raised); the design
+    # is refused at fmi2ExitInitializationMode, naming what made it long and the limit.
+    m = master().instantiate()
+    m.slave.setupExperiment(startTime=0.0)
+    m.slave.enterInitializationMode()
+    for name, value in parameters.items():
+        m.set(name, value)
+    with pytest.raises(FMICallException):
+        m.slave.exitInitializationMode()
+    text = " ".join(t for _, _, t, _ in m.errors())
+    assert names in text and "duration_max = 60 s" in text, text
+
+
+def test_raising_duration_max_admits_a_long_design(master):
+    # ZV at 0.01 Hz lasts 50 s (under the default 60 s); at 0.005 Hz 100 s, admitted with
+    # duration_max = 120 s, and its duration reads 0.5 / 0.005 = 100 s.
+    m = master().start({"shaper": ITEMS["ZV"], "f_n": 0.005, "duration_max": 120.0})
+    assert m.real("duration") == pytest.approx(100.0, rel=1e-12)
+
+
+def test_duration_max_must_be_positive(master):
+    m = master().instantiate()
+    with pytest.raises(FMICallException):
+        m.set("duration_max", 0.0)
+    assert any("duration_max" in t for _, _, t, _ in m.errors())
