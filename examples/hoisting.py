@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from paper import SHAPER_ITEMS, G, front_door, load, start
+from paper import SHAPER_ITEMS, G, front_door, load, parallel, start
 
 L_START, L_END = 2.5, 1.9
 HOIST_SPEED = 0.2  # m/s, rope shortening
@@ -158,7 +158,8 @@ def shaper_span(case):
 
 
 def study():
-    return {case: simulate(case) for case in cases()}
+    """Every case simulated, keyed by Case, on a pool of worker processes (one per core)."""
+    return dict(zip(cases(), parallel(simulate, cases())))
 
 
 def table(runs):

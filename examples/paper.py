@@ -7,17 +7,29 @@ largest swing angle until the shaped reference has ended, the residual swing (la
 unshaped case. Writes the table as CSV and Markdown and the figures as PNG, then runs
 the hoisting study of examples/hoisting.py (beyond the paper) into the same folder.
 
+The cases run on a pool of worker processes, one per core, each case with its own FMU
+instances; at the end the run prints its wall times and where a case's time goes (inside
+the FMUs or in the Python master), measured by an instrumented pass of one case.
+
     .venv/bin/python examples/paper.py [--out target/paper]
 """
 
 import argparse
+import copyreg
+import ctypes
 import csv
 import math
+import multiprocessing
+import os
 import pathlib
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from functools import partial
+from time import perf_counter
 
 import numpy as np
+from fmpy.fmi2 import FMU2Slave
 
 from cosim import FMICallException, Slave
 from shaper_closed_form import impulses
@@ -100,7 +112,11 @@ def load(name, instance_name, fmu_dir=None):
     path = pathlib.Path(fmu_dir or FMU_DIR) / f"{name}.fmu"
     if not path.is_file():
         raise StudyError(f"{path} is missing: build the FMUs first with scripts/build-fmus")
-    return Slave(path, instance_name)
+    begin = perf_counter()
+    slave = Slave(path, instance_name)
+    if _PROBE is not None:
+        _PROBE.loading += perf_counter() - begin
+    return slave
 
 
 def start(slave, parameters):
@@ -157,22 +173,260 @@ def record(case, profile, shaper, crane, stop_time):
     time = np.arange(n + 1) * H
     reference = np.empty((n + 1, 2))
     out = np.empty((n + 1, 4))
-    for k, t in enumerate(time):
-        u = profile.slave.getReal(p_out)
-        shaper.slave.setReal(s_in, u)
-        y = shaper.slave.getReal(s_out)
-        crane.slave.setReal(c_in, y)
-        reference[k] = y
-        out[k] = crane.slave.getReal(c_out)
-        if k < n:
-            for s in (profile, shaper, crane):
-                s.slave.doStep(t, H)
+    fmi2 = _fmi2_calls((profile, shaper, crane))
+    if fmi2 is not None:
+        _record_fmi2(fmi2, (p_out, s_in, s_out, c_in, c_out), time.tolist(), reference, out)
+    else:
+        for k, t in enumerate(time):
+            u = profile.slave.getReal(p_out)
+            shaper.slave.setReal(s_in, u)
+            y = shaper.slave.getReal(s_out)
+            crane.slave.setReal(c_in, y)
+            reference[k] = y
+            out[k] = crane.slave.getReal(c_out)
+            if k < n:
+                for s in (profile, shaper, crane):
+                    s.slave.doStep(t, H)
     return Run(case, time, reference, out[:, :2], out[:, 2:], reference_end)
 
 
-def study():
-    """Every case simulated, keyed by Case."""
-    return {case: simulate(case) for case in cases()}
+# The step loop's FMI calls straight into the FMUs' libraries, by address: fmpy's getReal
+# and setReal build two ctypes arrays a call and its _call looks the function up by name,
+# which is most of the master's time. PYFUNCTYPE keeps the GIL over the call (the master
+# has one thread; the FMUs' logger callbacks take it again as they would anyway).
+_REAL_IO = ctypes.PYFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p)
+_DO_STEP = ctypes.PYFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int)
+_FMI2_CALLS = (("fmi2GetReal", _REAL_IO), ("fmi2SetReal", _REAL_IO), ("fmi2DoStep", _DO_STEP))
+
+
+def _fmi2_calls(slaves):
+    """Per slave (its component, getReal, setReal, doStep) as raw C functions, or None
+    where the slaves are not all fmpy FMU2Slaves without a call logger (the FMI 3.0
+    adapter of the tests, an fmiCallLogger): those take the loop through their methods."""
+    if not all(isinstance(s.slave, FMU2Slave) and s.slave.fmiCallLogger is None for s in slaves):
+        return None
+    calls = []
+    for s in slaves:
+        functions = []
+        for name, prototype in _FMI2_CALLS:
+            function = prototype(ctypes.cast(getattr(s.slave.dll, name), ctypes.c_void_p).value)
+            functions.append(function if _PROBE is None else _PROBE.timed(name, function))
+        calls.append((s.slave.component, *functions))
+    return calls
+
+
+def _record_fmi2(calls, vrs, times, reference, out):
+    """record's loop through the raw calls: the same FMI calls in the same order with the
+    same values, the outputs read straight into `reference` and `out`; a call returning
+    fmi2Discard or worse raises FMICallException as fmpy does, the next call not made."""
+    (cp, get_p, _, step_p), (cs, get_s, set_s, step_s), (cc, get_c, set_c, step_c) = calls
+    arrays = [(ctypes.c_uint32 * len(v))(*v) for v in vrs]
+    p_out, s_in, s_out, c_in, c_out = (ctypes.addressof(a) for a in arrays)
+    n_p, n_si, n_so, n_ci, n_co = (len(v) for v in vrs)
+    assert n_p == n_si and n_so == n_ci == reference.shape[1] and n_co == out.shape[1]
+    assert reference.flags.c_contiguous and out.flags.c_contiguous
+    u = (ctypes.c_double * n_p)()
+    u_at = ctypes.addressof(u)
+    ref_at, out_at = reference.ctypes.data, out.ctypes.data
+    ref_row, out_row = reference.strides[0], out.strides[0]
+    last = len(times) - 1
+
+    # A status above fmi2Warning (Discard, Error, Fatal, Pending) stops the loop.
+    for k, t in enumerate(times):
+        y_at = ref_at + k * ref_row
+        if (status := get_p(cp, p_out, n_p, u_at)) > 1:
+            raise FMICallException("fmi2GetReal", status)
+        if (status := set_s(cs, s_in, n_si, u_at)) > 1:
+            raise FMICallException("fmi2SetReal", status)
+        if (status := get_s(cs, s_out, n_so, y_at)) > 1:
+            raise FMICallException("fmi2GetReal", status)
+        if (status := set_c(cc, c_in, n_ci, y_at)) > 1:
+            raise FMICallException("fmi2SetReal", status)
+        if (status := get_c(cc, c_out, n_co, out_at + k * out_row)) > 1:
+            raise FMICallException("fmi2GetReal", status)
+        if k < last:
+            if (status := step_p(cp, t, H, 1)) > 1:
+                raise FMICallException("fmi2DoStep", status)
+            if (status := step_s(cs, t, H, 1)) > 1:
+                raise FMICallException("fmi2DoStep", status)
+            if (status := step_c(cc, t, H, 1)) > 1:
+                raise FMICallException("fmi2DoStep", status)
+
+
+def cores():
+    """The number of cores this process may run on."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
+def _timed(function, item):
+    begin = perf_counter()
+    result = function(item)
+    return result, perf_counter() - begin, os.getpid()
+
+
+def parallel(function, items, workers=None, timed=False):
+    """[function(item) for item in items] on a pool of `workers` processes (default one per
+    core, at most one per item; 1 runs them in this process), in the order of `items`.
+    With `timed` each result comes as (result, its wall time in s, the worker's pid)."""
+    items = list(items)
+    workers = max(1, min(workers or cores(), len(items)))
+    task = partial(_timed, function)
+    if workers == 1:
+        results = [task(item) for item in items]
+    else:
+        # fork on Linux: a worker starts in milliseconds with the master imported and the
+        # parent's settings (a test's FMU_DIR); spawn where fork is not safe.
+        context = multiprocessing.get_context("fork" if sys.platform.startswith("linux") else "spawn")
+        with ProcessPoolExecutor(workers, mp_context=context) as pool:
+            results = list(pool.map(task, items))
+    return results if timed else [r for r, _, _ in results]
+
+
+# fmpy's FMICallException does not unpickle from its args (its message): a worker's
+# exception reaches the parent by its function and status instead.
+copyreg.pickle(FMICallException, lambda e: (FMICallException, (e.function, e.status)))
+
+
+@dataclass
+class Study:
+    """Simulated cases, keyed by Case in the order given, and how long they took."""
+
+    runs: dict
+    wall: float  # s, the whole study
+    times: dict  # Case -> s, each case's own wall time in its worker
+    pids: dict  # Case -> the process id of the worker that ran it
+
+    @property
+    def workers(self):
+        """The number of worker processes that ran cases."""
+        return len(set(self.pids.values()))
+
+
+def run_study(selection=None, workers=None):
+    """Simulate `selection` (the paper's cases by default) on a pool of `workers`
+    processes (default one per core), each case in a worker with its own FMU instances."""
+    selection = list(cases() if selection is None else selection)
+    begin = perf_counter()
+    results = parallel(partial(simulate, fmu_dir=FMU_DIR), selection, workers, timed=True)
+    wall = perf_counter() - begin
+    return Study(
+        runs={c: run for c, (run, _, _) in zip(selection, results)},
+        wall=wall,
+        times={c: seconds for c, (_, seconds, _) in zip(selection, results)},
+        pids={c: pid for c, (_, _, pid) in zip(selection, results)},
+    )
+
+
+def study(selection=None, workers=None):
+    """Every case (the paper's by default) simulated, keyed by Case; see run_study."""
+    return run_study(selection, workers).runs
+
+
+class _Probe:
+    """An instrumented pass: each FMI function of record's step loop with its calls and
+    their time, and the time spent loading the FMUs (load)."""
+
+    def __init__(self):
+        self.loading = 0.0
+        self.calls = {}  # name -> [calls, s]
+        self.bias = 0.0
+        # What timing a call adds to it, taken off every call: the bracket around `int()`.
+        nothing = self.timed("nothing", int)
+        for _ in range(20000):
+            nothing()
+        self.bias = self.seconds("nothing") / self.calls.pop("nothing")[0]
+
+    def timed(self, name, function):
+        slot = self.calls.setdefault(name, [0, 0.0])
+        pc = perf_counter
+
+        def call(*args):
+            begin = pc()
+            status = function(*args)
+            slot[1] += pc() - begin
+            slot[0] += 1
+            return status
+
+        return call
+
+    def seconds(self, name):
+        calls, total = self.calls.get(name, (0, 0.0))
+        return max(0.0, total - calls * self.bias)
+
+
+_PROBE = None  # the _Probe of an instrumented pass, None otherwise
+
+
+def breakdown(case):
+    """Where the time of `case` goes, as fractions of its wall time (the faster of two
+    plain runs in this process): an instrumented pass times every FMI call of the step
+    loop (inside the FMUs, the ctypes call included) and the loading of the FMUs; an
+    empty FMI call (fmi2GetReal of no variable, the fastest of 20 batches of 1000) gives
+    what the ctypes call itself costs."""
+    global _PROBE
+    walls = []
+    for _ in range(2):
+        begin = perf_counter()
+        simulate(case, fmu_dir=FMU_DIR)
+        walls.append(perf_counter() - begin)
+    wall = min(walls)
+    _PROBE = probe = _Probe()
+    try:
+        simulate(case, fmu_dir=FMU_DIR)
+    finally:
+        _PROBE = None
+    crane = start(load("OverheadCrane", "empty", FMU_DIR), {})
+    try:
+        empty = _REAL_IO(ctypes.cast(crane.slave.dll.fmi2GetReal, ctypes.c_void_p).value)
+        component, value = crane.slave.component, ctypes.addressof((ctypes.c_double * 1)())
+        batches = []
+        for _ in range(20):
+            begin = perf_counter()
+            for _ in range(1000):
+                empty(component, None, 0, value)
+            batches.append((perf_counter() - begin) / 1000)
+    finally:
+        crane.close()
+    names = [n for n, _ in _FMI2_CALLS]
+    calls = sum(probe.calls[n][0] for n in names)
+    return {
+        "case": case,
+        "wall": wall,  # s
+        "calls": calls,
+        "fmu": {n[4].lower() + n[5:]: probe.seconds(n) / wall for n in names},  # doStep, ...
+        "empty_call": min(batches),  # s
+        "ctypes": calls * min(batches) / wall,
+        "loading": probe.loading / wall,
+    }
+
+
+def timing(result):
+    """The study's wall time and workers, and where a case's time goes (the breakdown of
+    the case of median time in the study), as text."""
+    order = sorted(result.times, key=result.times.get)
+    b = breakdown(order[len(order) // 2])
+    fmu = sum(b["fmu"].values())
+    serial = sum(result.times.values())
+    c = b["case"]
+    per_function = ", ".join(f"{n} {100 * f:.1f} %" for n, f in sorted(b["fmu"].items(), key=lambda i: -i[1]))
+    rest = 1 - fmu - b["loading"]
+    return "\n".join(
+        [
+            f"paper study: {len(result.runs)} cases in {result.wall:.2f} s wall on {result.workers} worker "
+            f"process{'es' * (result.workers != 1)} ({cores()} cores); the cases' own wall times add up to "
+            f"{serial:.2f} s ({serial / result.wall:.2f} cases at a time on average)",
+            f"where a case's time goes: {c.shaper}, {c.drive}, l = {c.l:g} m, m = {c.m:g} kg (the median case; "
+            f"{1e3 * b['wall']:.0f} ms here), an instrumented pass timing its {b['calls']} FMI calls:",
+            f"  inside the FMUs (FMI calls)  {100 * fmu:5.1f} %  {per_function}",
+            f"    of which the ctypes call  ~{100 * b['ctypes']:4.1f} %  ({1e6 * b['empty_call']:.2f} us a call, "
+            "timed on an empty fmi2GetReal)",
+            f"  master (Python)              {100 * (1 - fmu):5.1f} %  loading the FMUs {100 * b['loading']:.1f} % "
+            f"(unzip, XML, dlopen), the step loop and the rest {100 * rest:.1f} %",
+        ]
+    )
 
 
 def table(runs):
@@ -292,17 +546,31 @@ def front_door(doc, argv, produce):
 
 
 def report(out):
-    """Simulate the paper's cases, print and write the table, draw the figures."""
-    runs = study()
-    print(write_tables(table(runs), out))
-    plot(runs, out)
+    """Simulate the paper's cases, print and write the table, draw the figures. Returns
+    the study's timing (see `timing`) as text."""
+    result = run_study()
+    print(write_tables(table(result.runs), out))
+    plot(result.runs, out)
     print(f"\nwrote {out / 'results.csv'}, {out / 'results.md'} and the plots in {out}\n")
+    return timing(result)
 
 
 def main(argv=None):
     import hoisting  # beyond the paper: the same move while the rope is hoisted
 
-    return front_door(__doc__, argv, lambda out: (report(out), hoisting.report(out)))
+    def produce(out):
+        begin = perf_counter()
+        summary = report(out)
+        paper_done = perf_counter()
+        hoisting.report(out)
+        end = perf_counter()
+        print(f"\n{summary}")
+        print(
+            f"paper.py: {end - begin:.2f} s: the paper's study, tables, plots and timing {paper_done - begin:.2f} s, "
+            f"the hoisting study ({len(hoisting.cases())} cases, the same pool) {end - paper_done:.2f} s"
+        )
+
+    return front_door(__doc__, argv, produce)
 
 
 if __name__ == "__main__":

@@ -1,8 +1,12 @@
 """The paper's claims, checked on the co-simulation of examples/paper.py
 (MotionProfile -> InputShaper -> OverheadCrane, the shaper designed for l = 2.5 m)."""
 
+import functools
 import math
+import os
+import pickle
 
+import numpy as np
 import pytest
 
 import paper
@@ -93,3 +97,65 @@ def test_missing_fmu_is_a_clear_error_not_a_traceback(tmp_path, monkeypatch, cap
 def test_refused_parameter_is_a_clear_error_naming_it():
     with pytest.raises(paper.StudyError, match=r"InputShaper.fmu refused its parameters: .*f_n = -1"):
         paper.simulate(paper.Case("ZV", "PD"), f_n=-1.0, stop_time=1.0)
+
+
+# Cases of both drives, matched and not, in an order the pool must keep.
+POOLED = [
+    paper.Case("EI", "PD", l=1.9),
+    paper.Case("none", "kinematic"),
+    paper.Case("ZV", "PD", m=3500.0),
+    paper.Case("ZVD", "kinematic", l=1.9),
+]
+SIGNALS = ("time", "reference", "theta", "position")
+
+
+def assert_same_run(a, b):
+    assert a.case == b.case and a.reference_end == b.reference_end
+    for signal in SIGNALS:
+        assert np.array_equal(getattr(a, signal), getattr(b, signal)), (a.case, signal)
+
+
+def test_the_pool_gives_the_serial_masters_runs_in_the_cases_order():
+    result = paper.run_study(POOLED, workers=2)
+    assert list(result.runs) == POOLED and list(result.times) == POOLED
+    # Run in worker processes, not in this one; each case timed.
+    assert os.getpid() not in result.pids.values() and 1 <= result.workers <= 2
+    assert all(t > 0 for t in result.times.values())
+    for case, run in result.runs.items():
+        assert_same_run(run, paper.simulate(case))
+    assert paper.study(POOLED[:1], workers=1).keys() == {POOLED[0]}
+
+
+def test_the_raw_call_loop_gives_fmpys_numbers_bit_for_bit(monkeypatch):
+    # record's loop straight into the FMUs' libraries against the one through fmpy's
+    # getReal, setReal and doStep (taken when the slaves are not plain FMU2Slaves).
+    fast = [paper.simulate(case) for case in POOLED[:2]]
+    monkeypatch.setattr(paper, "_fmi2_calls", lambda slaves: None)
+    for run, case in zip(fast, POOLED[:2]):
+        assert_same_run(run, paper.simulate(case))
+    assert np.max(np.abs(fast[0].theta)) > 1e-3  # the run swung: not a comparison of zeros
+
+
+def test_a_diverging_step_stops_the_case_with_the_fmus_message_also_from_the_pool():
+    diverging = {"OverheadCrane": {"K_p_x": 1e300}}
+    simulate = functools.partial(paper.simulate, stop_time=1.0, extra=diverging)
+    with pytest.raises(paper.StudyError, match=r"OverheadCrane.fmu stopped: fmi2DoStep: .* NaN or infinite"):
+        simulate(paper.Case("EI", "PD"))
+    with pytest.raises(paper.StudyError, match=r"OverheadCrane.fmu stopped: fmi2DoStep: .* NaN or infinite"):
+        paper.parallel(simulate, POOLED[:1] + [paper.Case("ZV", "PD")], workers=2)
+    # fmpy's exception, should one escape a worker, reaches the parent whole.
+    e = pickle.loads(pickle.dumps(paper.FMICallException("fmi2DoStep", 2)))
+    assert (e.function, e.status) == ("fmi2DoStep", 2)
+
+
+def test_the_timing_is_measured():
+    result = paper.run_study(POOLED, workers=2)
+    text = paper.timing(result)
+    assert f"{len(POOLED)} cases in {result.wall:.2f} s wall on {result.workers} worker" in text
+    b = paper.breakdown(POOLED[0])
+    # 9416 communication points: 5 reads and writes at each, 3 steps between them.
+    n = int(round(paper.STOP_TIME / paper.H))
+    assert b["calls"] == 5 * (n + 1) + 3 * n
+    # Fractions of a separate plain run: positive, their sum only about 1 on a busy machine.
+    assert set(b["fmu"]) == {"getReal", "setReal", "doStep"} and all(f > 0 for f in b["fmu"].values())
+    assert b["ctypes"] > 0 and b["loading"] > 0 and b["wall"] > 0
