@@ -31,7 +31,7 @@ use std::time::Instant;
 const H: f64 = 0.01;
 /// Steps per half period of the alternating inputs (10 s).
 const PERIOD: u64 = 1_000;
-/// Rounds of alternating measurements; each figure is the mean over the rounds.
+/// Rounds of alternating measurements; each figure is the fastest round.
 const ROUNDS: u32 = 5;
 
 /// Counts the bytes the Rust models hold on the heap (the FMUs loaded by the harness
@@ -64,21 +64,22 @@ static ALLOCATOR: Counting = Counting;
 /// A loop of `n` steps, returning something that depends on the work.
 type Loop<'a> = Box<dyn FnMut(u64) -> f64 + 'a>;
 
-/// The mean ns per step of each loop, measured alternately `ROUNDS` times `n` steps.
+/// The ns per step of each loop, measured alternately `ROUNDS` times `n` steps: the
+/// fastest round of each (the one least disturbed by the rest of the machine).
 fn side_by_side(n: u64, loops: &mut [Loop<'_>]) -> Vec<f64> {
-    let mut total = vec![0.0; loops.len()];
+    let mut best = vec![f64::INFINITY; loops.len()];
     for _ in 0..ROUNDS {
-        for (run, sum) in loops.iter_mut().zip(&mut total) {
+        for (run, best) in loops.iter_mut().zip(&mut best) {
             let start = Instant::now();
             let checksum = black_box(run(n));
             assert!(
                 checksum.is_finite(),
                 "a loop failed (NaN): see the log above"
             );
-            *sum += start.elapsed().as_nanos() as f64 / n as f64;
+            *best = best.min(start.elapsed().as_nanos() as f64 / n as f64);
         }
     }
-    total.iter().map(|t| t / f64::from(ROUNDS)).collect()
+    best
 }
 
 /// One line of a ratio against its goal.

@@ -2,7 +2,7 @@
 
 use super::dynamics::{Accelerations, EquationsOfMotion};
 use super::params::CraneParams;
-use super::rope::Rope;
+
 use super::state::State;
 use crate::validation::{finite, RangeError};
 
@@ -97,16 +97,16 @@ impl DriveInputs {
     }
 }
 
-/// The accelerations and drive forces of crane `p` with `rope` at state `s` in `mode`
-/// under inputs `u`; `None` where the equations are singular.
+/// The accelerations and drive forces of crane `p` in `mode` at state `s`, whose
+/// equations of motion are `eom`, under inputs `u`; `None` where the equations are
+/// singular.
 pub fn accelerations(
     p: &CraneParams,
     mode: DriveMode,
-    rope: &Rope,
+    eom: &EquationsOfMotion,
     s: &State,
     u: &InputValues,
 ) -> Option<Accelerations> {
-    let eom = EquationsOfMotion::at(p, rope, s);
     let limit = p.force_limit();
     let saturate = |f: f64| f.clamp(-limit, limit);
     match mode {
@@ -122,6 +122,7 @@ pub fn accelerations(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::crane::Rope;
 
     #[test]
     fn inputs_extrapolate_linearly() {
@@ -160,16 +161,37 @@ mod tests {
             x_ref: 0.01,
             ..Default::default()
         };
-        let acc = accelerations(&p, DriveMode::Position, &rope, &[0.0; 8], &u).unwrap();
+        let acc = accelerations(
+            &p,
+            DriveMode::Position,
+            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
+            &[0.0; 8],
+            &u,
+        )
+        .unwrap();
         assert!((acc.force[0] - 16_677.0).abs() < 1e-6);
         assert_eq!(acc.force[1], 0.0);
         p.f_max = Some(1e4);
-        let acc = accelerations(&p, DriveMode::Position, &rope, &[0.0; 8], &u).unwrap();
+        let acc = accelerations(
+            &p,
+            DriveMode::Position,
+            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
+            &[0.0; 8],
+            &u,
+        )
+        .unwrap();
         assert_eq!(acc.force[0], 1e4);
         // The velocity term: x' = 0.01 m/s at the reference gives -K_d_x 0.01 = -2357 N,
         // within the limit.
         let s = [0.01, 0.0, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0];
-        let acc = accelerations(&p, DriveMode::Position, &rope, &s, &u).unwrap();
+        let acc = accelerations(
+            &p,
+            DriveMode::Position,
+            &EquationsOfMotion::at(&p, &rope, &s),
+            &s,
+            &u,
+        )
+        .unwrap();
         assert!((acc.force[0] + 0.01 * p.k_d_x).abs() < 1e-9);
     }
 
@@ -186,9 +208,23 @@ mod tests {
             a_x: 1.0,
             ..Default::default()
         };
-        let acc = accelerations(&p, DriveMode::Force, &rope, &[0.0; 8], &u).unwrap();
+        let acc = accelerations(
+            &p,
+            DriveMode::Force,
+            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
+            &[0.0; 8],
+            &u,
+        )
+        .unwrap();
         assert_eq!(acc.force, [-1e4, 0.0]);
-        let acc = accelerations(&p, DriveMode::Kinematic, &rope, &[0.0; 8], &u).unwrap();
+        let acc = accelerations(
+            &p,
+            DriveMode::Kinematic,
+            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
+            &[0.0; 8],
+            &u,
+        )
+        .unwrap();
         assert_eq!(acc.q_dd[0], 1.0);
         // With the rope vertical, theta_x'' = -a/l, so F = (M_x + m) a + m l theta_x''
         // = (17000 - 7000) 1 = 10000 N: the payload lags and is not yet carried along.

@@ -26,10 +26,10 @@
 //! `l' = l'' = 0` gives back DESIGN.md's equations exactly). The winch does the work:
 //! `dE/dt = f_x x' + f_y y' - T_rope l'` (see [`rope_tension`]).
 
+use super::kinematics::RopeAngles;
 use super::params::CraneParams;
 use super::rope::Rope;
 use super::state::State;
-use crate::math;
 
 /// The generalized accelerations and the drive forces that go with them.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,9 +73,13 @@ pub struct EquationsOfMotion {
 impl EquationsOfMotion {
     /// Assemble the equations for the crane `p` with `rope` at state `s`.
     pub fn at(p: &CraneParams, rope: &Rope, s: &State) -> Self {
+        Self::with_angles(p, rope, s, &RopeAngles::of(s))
+    }
+
+    /// [`at`](Self::at) with the state's rope angles already known.
+    pub fn with_angles(p: &CraneParams, rope: &Rope, s: &State, angles: &RopeAngles) -> Self {
         let (m, l, g) = (p.m, rope.length, p.g);
-        let (sx, cx) = math::sin_cos(s[2]);
-        let (sy, cy) = math::sin_cos(s[3]);
+        let RopeAngles { sx, cx, sy, cy } = *angles;
         let (wx, wy) = (s[6], s[7]);
         let (l_d, l_dd) = (rope.rate, rope.acceleration);
         Self {
@@ -98,12 +102,20 @@ impl EquationsOfMotion {
     }
 
     /// The angle accelerations `D^-1 (Q_p - B^T a)` when the carts accelerate at `a`.
-    fn angle_accelerations(&self, a: [f64; 2]) -> [f64; 2] {
-        let (sx, cx, sy, cy, l) = (self.sx, self.cx, self.sy, self.cy, self.l);
+    /// (The reciprocals are taken first so that the divisions run side by side rather
+    /// than after the cart accelerations.)
+    fn angle_accelerations(&self, a: [f64; 2], reciprocals: [f64; 2]) -> [f64; 2] {
+        let (sx, cx, sy, cy) = (self.sx, self.cx, self.sy, self.cy);
+        let [per_l_cy, per_l] = reciprocals;
         [
-            (self.pendulum_x - cx * a[0]) / (l * cy),
-            (self.pendulum_y + sx * sy * a[0] - cy * a[1]) / l,
+            (self.pendulum_x - cx * a[0]) * per_l_cy,
+            (self.pendulum_y + sx * sy * a[0] - cy * a[1]) * per_l,
         ]
+    }
+
+    /// `1 / (l cy)` and `1 / l`.
+    fn reciprocals(&self) -> [f64; 2] {
+        [1.0 / (self.l * self.cy), 1.0 / self.l]
     }
 
     /// Whether `M` is positive definite: the pendulum block needs `l cy != 0`.
@@ -122,14 +134,15 @@ impl EquationsOfMotion {
         if !(self.regular() && det > 0.0 && s_xx > 0.0) {
             return None;
         }
+        let (per_det, reciprocals) = (1.0 / det, self.reciprocals());
         // The cart rows less B D^-1 times the pendulum rows.
         let g_x = self.bias_x + f[0] - m * (cx * self.pendulum_x - sx * sy * self.pendulum_y);
         let g_y = self.bias_y + f[1] - m * cy * self.pendulum_y;
         let a = [
-            (s_yy * g_x - s_xy * g_y) / det,
-            (s_xx * g_y - s_xy * g_x) / det,
+            (s_yy * g_x - s_xy * g_y) * per_det,
+            (s_xx * g_y - s_xy * g_x) * per_det,
         ];
-        let [th_x, th_y] = self.angle_accelerations(a);
+        let [th_x, th_y] = self.angle_accelerations(a, reciprocals);
         Some(Accelerations {
             q_dd: [a[0], a[1], th_x, th_y],
             force: f,
@@ -143,7 +156,7 @@ impl EquationsOfMotion {
         if !self.regular() {
             return None;
         }
-        let [th_x, th_y] = self.angle_accelerations(a);
+        let [th_x, th_y] = self.angle_accelerations(a, self.reciprocals());
         let (sx, cx, sy, cy) = (self.sx, self.cx, self.sy, self.cy);
         let ml = self.m * self.l;
         let force = [
@@ -162,9 +175,15 @@ impl EquationsOfMotion {
 /// gives `T = m (g cx cy - u . r_p'')`, and with `r_p = (x, y, 0) + l u`, `u . u' = 0` and
 /// `u . u'' = -|u'|^2`: `T = m (g cx cy - sx cy x'' - sy y'' - l'' + l (cy^2 th_x'^2 + th_y'^2))`.
 /// At rest it is `m (g - l'')`: paying the rope out with acceleration `l''` unloads it.
-pub fn rope_tension(p: &CraneParams, rope: &Rope, s: &State, q_dd: &[f64; 4]) -> f64 {
-    let (sx, cx) = math::sin_cos(s[2]);
-    let (sy, cy) = math::sin_cos(s[3]);
+/// `angles` are the state's rope angles.
+pub fn rope_tension(
+    p: &CraneParams,
+    rope: &Rope,
+    s: &State,
+    angles: &RopeAngles,
+    q_dd: &[f64; 4],
+) -> f64 {
+    let RopeAngles { sx, cx, sy, cy } = *angles;
     let (wx, wy) = (s[6], s[7]);
     let along_rope = sx * cy * q_dd[0] + sy * q_dd[1] + rope.acceleration;
     let centripetal = rope.length * (cy * cy * wx * wx + wy * wy);
@@ -176,6 +195,7 @@ mod tests {
     use super::*;
     use crate::crane::kinematics::{hoisting_payload_velocity, rope_direction};
     use crate::crane::DriveInputs;
+    use crate::math;
 
     /// A generic state with large angles and rates.
     const S: State = [0.3, -0.2, 0.6, -0.4, 0.5, -0.3, 0.8, -1.2];
@@ -252,7 +272,7 @@ mod tests {
         };
         let (plus, minus) = (velocity(dt), velocity(-dt));
         let r_dd = [0, 1, 2].map(|i| (plus[i] - minus[i]) / (2.0 * dt));
-        let tension = rope_tension(p, &rope(0.0), &S, &acc.q_dd);
+        let tension = rope_tension(p, &rope(0.0), &S, &RopeAngles::of(&S), &acc.q_dd);
         let u = rope_direction(&[S[0], S[1], S[2], S[3]]);
         let gravity = [0.0, 0.0, -p.g];
         let scale = p.m * p.g;
@@ -302,7 +322,7 @@ mod tests {
             let acc = EquationsOfMotion::at(&p, &rope, &[0.0; 8])
                 .with_forces([0.0, 0.0])
                 .unwrap();
-            let tension = rope_tension(&p, &rope, &[0.0; 8], &acc.q_dd);
+            let tension = rope_tension(&p, &rope, &[0.0; 8], &RopeAngles::of(&[0.0; 8]), &acc.q_dd);
             assert!((tension - expected).abs() < 1e-9, "T = {tension}");
         }
     }

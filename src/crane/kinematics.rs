@@ -8,48 +8,90 @@ use super::rope::Rope;
 use super::state::{coordinates, velocities, State};
 use crate::math;
 
+/// The sines and cosines of the two rope angles at one state: computed once and shared by
+/// everything evaluated at that state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RopeAngles {
+    /// `sin(theta_x)`.
+    pub sx: f64,
+    /// `cos(theta_x)`.
+    pub cx: f64,
+    /// `sin(theta_y)`.
+    pub sy: f64,
+    /// `cos(theta_y)`.
+    pub cy: f64,
+}
+
+impl RopeAngles {
+    /// The angles of coordinates (or a state) `q`: `theta_x = q[2]`, `theta_y = q[3]`.
+    pub fn of(q: &[f64]) -> Self {
+        let (sx, cx) = math::sin_cos(q[2]);
+        let (sy, cy) = math::sin_cos(q[3]);
+        Self { sx, cx, sy, cy }
+    }
+
+    /// The unit vector along the rope from the trolley to the payload,
+    /// `(sin(th_x) cos(th_y), sin(th_y), -cos(th_x) cos(th_y))`.
+    pub fn direction(&self) -> [f64; 3] {
+        [self.sx * self.cy, self.sy, -self.cx * self.cy]
+    }
+
+    /// [`payload_position`] with these angles.
+    pub fn payload_position(&self, l: f64, q: &[f64]) -> [f64; 3] {
+        let u = self.direction();
+        [q[0] + l * u[0], q[1] + l * u[1], l * u[2]]
+    }
+
+    /// [`hoisting_payload_velocity`] with these angles (`v` the generalized velocities).
+    pub fn payload_velocity(&self, rope: &Rope, v: &[f64]) -> [f64; 3] {
+        let Self { sx, cx, sy, cy } = *self;
+        let (l, wx, wy) = (rope.length, v[2], v[3]);
+        let held = [
+            v[0] + l * (cx * cy * wx - sx * sy * wy),
+            v[1] + l * cy * wy,
+            l * (sx * cy * wx + cx * sy * wy),
+        ];
+        let u = self.direction();
+        [0, 1, 2].map(|i| held[i] + rope.rate * u[i])
+    }
+}
+
 /// Payload position `[x_p, y_p, z_p]` for coordinates `q = [x, y, theta_x, theta_y]` and
 /// rope length `l`: `x + l sin(th_x) cos(th_y)`, `y + l sin(th_y)`, `-l cos(th_x) cos(th_y)`.
 pub fn payload_position(l: f64, q: &[f64; 4]) -> [f64; 3] {
-    let (sx, cx) = math::sin_cos(q[2]);
-    let (sy, cy) = math::sin_cos(q[3]);
-    [q[0] + l * sx * cy, q[1] + l * sy, -l * cx * cy]
+    RopeAngles::of(q).payload_position(l, q)
 }
 
 /// The unit vector along the rope from the trolley to the payload,
 /// `(sin(th_x) cos(th_y), sin(th_y), -cos(th_x) cos(th_y))`.
 pub fn rope_direction(q: &[f64; 4]) -> [f64; 3] {
-    payload_position(1.0, &[0.0, 0.0, q[2], q[3]])
+    RopeAngles::of(q).direction()
 }
 
 /// Payload velocity `[x_p', y_p', z_p']` for coordinates `q` and their rates `v`, with the
 /// rope length `l` held.
 pub fn payload_velocity(l: f64, q: &[f64; 4], v: &[f64; 4]) -> [f64; 3] {
-    let (sx, cx) = math::sin_cos(q[2]);
-    let (sy, cy) = math::sin_cos(q[3]);
-    let (wx, wy) = (v[2], v[3]);
-    [
-        v[0] + l * (cx * cy * wx - sx * sy * wy),
-        v[1] + l * cy * wy,
-        l * (sx * cy * wx + cx * sy * wy),
-    ]
+    RopeAngles::of(q).payload_velocity(&Rope::fixed(l), v)
 }
 
 /// Payload velocity while hoisting: [`payload_velocity`] at the current length plus the
 /// rope speed along the rope, `l' u` ([`rope_direction`]).
 pub fn hoisting_payload_velocity(rope: &Rope, q: &[f64; 4], v: &[f64; 4]) -> [f64; 3] {
-    let held = payload_velocity(rope.length, q, v);
-    let u = rope_direction(q);
-    [0, 1, 2].map(|i| held[i] + rope.rate * u[i])
+    RopeAngles::of(q).payload_velocity(rope, v)
 }
 
 /// Total mechanical energy `T + V` \[J\]: `T = 1/2 M_x x'^2 + 1/2 M_y y'^2 + 1/2 m |r_p'|^2`,
 /// `V = m g z_p` (zero potential at the suspension height), with the rope's current length
 /// and speed.
 pub fn energy(p: &CraneParams, rope: &Rope, s: &State) -> f64 {
-    let (q, v) = (coordinates(s), velocities(s));
-    let vp = hoisting_payload_velocity(rope, &q, &v);
-    let z_p = payload_position(rope.length, &q)[2];
+    energy_at(p, rope, s, &RopeAngles::of(s))
+}
+
+/// [`energy`] with the state's rope angles already known.
+pub fn energy_at(p: &CraneParams, rope: &Rope, s: &State, angles: &RopeAngles) -> f64 {
+    let v = velocities(s);
+    let vp = angles.payload_velocity(rope, &v);
+    let z_p = angles.payload_position(rope.length, s)[2];
     let payload_speed2: f64 = vp.iter().map(|c| c * c).sum();
     0.5 * (p.m_x * v[0] * v[0] + p.m_y * v[1] * v[1] + p.m * payload_speed2) + p.m * p.g * z_p
 }

@@ -1,6 +1,7 @@
 //! The crane as a simulation object: parameters, drive mode, integrator and state.
 
 use super::drive::{accelerations, DriveInputs, DriveMode, InputValues};
+use super::dynamics::EquationsOfMotion;
 use super::error::CraneError;
 use super::kinematics::momentum;
 use super::outputs::Outputs;
@@ -195,8 +196,9 @@ impl Crane {
     /// `d/dt [q, q']` at state `s` with `rope` under inputs `u` (NaN where the equations
     /// are singular, which the integrator reports as a non-finite state).
     fn derivative(&self, rope: &Rope, s: &State, u: &InputValues) -> State {
+        let eom = EquationsOfMotion::at(&self.params, rope, s);
         let q_dd =
-            accelerations(&self.params, self.mode, rope, s, u).map_or([f64::NAN; 4], |a| a.q_dd);
+            accelerations(&self.params, self.mode, &eom, s, u).map_or([f64::NAN; 4], |a| a.q_dd);
         [s[4], s[5], s[6], s[7], q_dd[0], q_dd[1], q_dd[2], q_dd[3]]
     }
 }

@@ -1,11 +1,11 @@
 //! What the crane reports at one instant.
 
 use super::drive::{accelerations, DriveMode, InputValues};
-use super::dynamics::rope_tension;
-use super::kinematics::{energy, payload_position};
+use super::dynamics::{rope_tension, EquationsOfMotion};
+use super::kinematics::{energy_at, RopeAngles};
 use super::params::CraneParams;
 use super::rope::Rope;
-use super::state::{coordinates, State};
+use super::state::State;
 use std::f64::consts::TAU;
 
 /// The crane's outputs at one instant (SI units, angles in rad).
@@ -60,10 +60,12 @@ impl Outputs {
         s: &State,
         u: &InputValues,
     ) -> Self {
-        let [x_p, y_p, z_p] = payload_position(rope.length, &coordinates(s));
-        let (force, tension) = accelerations(p, mode, rope, s, u)
+        let angles = RopeAngles::of(s);
+        let [x_p, y_p, z_p] = angles.payload_position(rope.length, s);
+        let eom = EquationsOfMotion::with_angles(p, rope, s, &angles);
+        let (force, tension) = accelerations(p, mode, &eom, s, u)
             .map_or(([f64::NAN; 2], f64::NAN), |a| {
-                (a.force, rope_tension(p, rope, s, &a.q_dd))
+                (a.force, rope_tension(p, rope, s, &angles, &a.q_dd))
             });
         Self {
             x: s[0],
@@ -79,7 +81,7 @@ impl Outputs {
             z_p,
             force_x: force[0],
             force_y: force[1],
-            energy: energy(p, rope, s),
+            energy: energy_at(p, rope, s, &angles),
             rope_length: rope.length,
             pendulum_frequency: (p.g / rope.length).sqrt() / TAU,
             rope_tension: tension,

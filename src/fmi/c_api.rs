@@ -99,6 +99,7 @@ pub unsafe fn free_instance<M: Model>(c: *mut c_void) {
 ///
 /// # Safety
 /// As for [`handle`].
+#[inline]
 pub unsafe fn call<M: Model, T>(
     c: *mut c_void,
     allowed: Mask,
@@ -112,24 +113,32 @@ pub unsafe fn call<M: Model, T>(
     instance.trace(|| name.to_string());
     match catch_unwind(AssertUnwindSafe(|| instance.call(allowed, name, body))) {
         Ok(outcome) => outcome,
-        Err(panic) => {
-            let what = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_default();
-            (
-                instance.fatal(&format!("{name}: internal error: {what}")),
-                None,
-            )
-        }
+        Err(panic) => (panicked(instance, name, panic.as_ref()), None),
     }
+}
+
+/// A panic caught in the API function `name`: the instance becomes fatal, with the
+/// panic's message.
+#[cold]
+#[inline(never)]
+fn panicked<M: Model>(
+    instance: &mut Instance<M>,
+    name: &str,
+    panic: &(dyn std::any::Any + Send),
+) -> Status {
+    let what = panic
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_default();
+    instance.fatal(&format!("{name}: internal error: {what}"))
 }
 
 /// [`call`] for a function that only returns a status.
 ///
 /// # Safety
 /// As for [`handle`].
+#[inline]
 pub unsafe fn status<M: Model>(
     c: *mut c_void,
     allowed: Mask,
@@ -143,6 +152,7 @@ pub unsafe fn status<M: Model>(
 ///
 /// # Safety
 /// When `n > 0` and `ptr` is not null, `ptr` must point to `n` valid elements.
+#[inline]
 pub unsafe fn slice<'a, T>(
     ptr: *const T,
     n: usize,
@@ -152,18 +162,26 @@ pub unsafe fn slice<'a, T>(
     if n == 0 {
         Ok(&[])
     } else if ptr.is_null() {
-        Err(CallError::Error(format!(
-            "{function}: {what} is NULL but {n} elements were given"
-        )))
+        Err(null_array(function, what, n))
     } else {
         Ok(std::slice::from_raw_parts(ptr, n))
     }
+}
+
+/// The error of a NULL array of `n` elements.
+#[cold]
+#[inline(never)]
+fn null_array(function: &str, what: &str, n: usize) -> CallError {
+    CallError::Error(format!(
+        "{function}: {what} is NULL but {n} elements were given"
+    ))
 }
 
 /// A mutable slice from a C array, or an error naming the null argument.
 ///
 /// # Safety
 /// When `n > 0` and `ptr` is not null, `ptr` must point to `n` writable elements.
+#[inline]
 pub unsafe fn slice_mut<'a, T>(
     ptr: *mut T,
     n: usize,
@@ -173,9 +191,7 @@ pub unsafe fn slice_mut<'a, T>(
     if n == 0 {
         Ok(&mut [])
     } else if ptr.is_null() {
-        Err(CallError::Error(format!(
-            "{function}: {what} is NULL but {n} elements were given"
-        )))
+        Err(null_array(function, what, n))
     } else {
         Ok(std::slice::from_raw_parts_mut(ptr, n))
     }
@@ -220,6 +236,7 @@ pub unsafe fn category_names(
 /// # Safety
 /// `vr` and `value` must point to `n` elements when `n > 0`.
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub unsafe fn get_values<M: Model, T>(
     c: *mut c_void,
     allowed: Mask,
@@ -246,6 +263,7 @@ pub unsafe fn get_values<M: Model, T>(
 /// # Safety
 /// `vr` and `value` must point to `n` elements when `n > 0`.
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub unsafe fn set_values<M: Model, T: Copy>(
     c: *mut c_void,
     allowed: Mask,

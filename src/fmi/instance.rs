@@ -108,6 +108,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Log a debug trace of a call, built only when the category is on.
+    #[inline]
     pub fn trace(&self, call: impl FnOnce() -> String) {
         if self.logger.is_enabled(logging::CALLS) {
             self.logger.log(logging::CALLS, &call());
@@ -117,6 +118,7 @@ impl<M: Model> Instance<M> {
     /// Run `body` as the API function `name`, legal in the states `allowed`: check the
     /// state machine first, then turn the outcome into a status, log any message and move
     /// to the error state on Error.
+    #[inline]
     pub fn call<T>(
         &mut self,
         allowed: Mask,
@@ -291,6 +293,7 @@ impl<M: Model> Instance<M> {
 
     /// A Get function: check `vrs` against the `accepted` types, bring the computed
     /// values up to date, and return all values to read them from.
+    #[inline]
     pub fn get(
         &mut self,
         name: &str,
@@ -308,6 +311,7 @@ impl<M: Model> Instance<M> {
 
     /// A Set function: check every value (`value(k)` for `vrs[k]`) first, then store them
     /// all, so that a refused value leaves every stored value as it was.
+    #[inline]
     pub fn set(
         &mut self,
         name: &str,
@@ -577,8 +581,24 @@ fn not_settable(name: &str, v: &Variable, state: State) -> CallError {
     ))
 }
 
+/// [`refusal`] as a call error; an input within its range passes without the model's
+/// checks (inputs have none) or any formatting.
 #[inline]
 fn check_value<M: Model>(name: &str, v: &Variable, value: Value) -> CallResult {
+    if let (Causality::Input, Kind::Real { min, max, .. }, Value::Real(x)) =
+        (v.causality, v.kind, value)
+    {
+        if x.is_finite() && min.is_none_or(|m| x >= m) && max.is_none_or(|m| x <= m) {
+            return Ok(());
+        }
+    }
+    refused_value::<M>(name, v, value)
+}
+
+/// The checks of [`check_value`] beyond its fast path, with the message of a refusal.
+#[cold]
+#[inline(never)]
+fn refused_value<M: Model>(name: &str, v: &Variable, value: Value) -> CallResult {
     refusal::<M>(v, value).map_err(|why| CallError::Error(format!("{name}: {why}")))
 }
 

@@ -19,6 +19,8 @@ pub enum Value {
 pub struct Values {
     slots: Vec<Value>,
     slopes: Vec<f64>,
+    /// How many slopes are not zero (so that a step without any skips the extrapolation).
+    sloped: usize,
 }
 
 impl Values {
@@ -36,7 +38,11 @@ impl Values {
             })
             .collect();
         let slopes = vec![0.0; slots.len()];
-        Self { slots, slopes }
+        Self {
+            slots,
+            slopes,
+            sloped: 0,
+        }
     }
 
     /// Build from raw slots and slopes (deserialization); `None` if their lengths differ
@@ -48,7 +54,12 @@ impl Values {
                 .iter()
                 .zip(&template.slots)
                 .all(|(a, b)| std::mem::discriminant(a) == std::mem::discriminant(b));
-        same_shape.then_some(Self { slots, slopes })
+        let sloped = slopes.iter().filter(|&&s| s != 0.0).count();
+        same_shape.then_some(Self {
+            slots,
+            slopes,
+            sloped,
+        })
     }
 
     /// All slots in value-reference order.
@@ -121,13 +132,14 @@ impl Values {
 
     /// Set the time derivative of the Real input `vr`.
     pub fn set_slope(&mut self, vr: ValueReference, slope: f64) {
-        self.slopes[vr as usize] = slope;
+        let old = std::mem::replace(&mut self.slopes[vr as usize], slope);
+        self.sloped = self.sloped + usize::from(slope != 0.0) - usize::from(old != 0.0);
     }
 
     /// Move every Real input along its slope by `h` seconds, as the FMU extrapolates the
     /// inputs over a step.
     pub fn extrapolate_inputs(&mut self, h: f64) {
-        if self.slopes.iter().all(|&s| s == 0.0) {
+        if self.sloped == 0 {
             return;
         }
         for (slot, slope) in self.slots.iter_mut().zip(&self.slopes) {

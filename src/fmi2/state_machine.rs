@@ -46,6 +46,7 @@ pub enum Function {
 
 impl Function {
     /// The states in which the standard allows the call (FMI 2.0, section 4.2.4).
+    #[inline]
     pub const fn allowed(self) -> Mask {
         match self {
             Function::SetDebugLogging | Function::Reset | Function::FmuState => ALIVE,

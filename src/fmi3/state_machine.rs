@@ -37,6 +37,7 @@ pub enum Function {
 
 impl Function {
     /// The states in which the standard allows the call.
+    #[inline]
     pub const fn allowed(self) -> Mask {
         match self {
             Function::SetDebugLogging

@@ -16,6 +16,7 @@ use antisway::fmus::motion_profile::vr as p;
 use antisway::fmus::overhead_crane::vr as k;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::traits::FmiImport;
 use serde::{Deserialize, Serialize};
 use std::io::{BufRead, Write};
 use std::path::Path;
@@ -213,6 +214,54 @@ fn run(fmus: &Fmus, case: &Case) -> Result<[Axis; 2], String> {
     }))
 }
 
+/// The FMU at `path` with only what this machine needs extracted: the model description,
+/// this platform's binary folder and the resources. The FMUs carry binaries for several
+/// platforms; inflating only one makes a batch start several times faster.
+fn import_for_this_machine(path: &Path) -> Result<Fmi2Import, String> {
+    let file = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let mut archive = zip::ZipArchive::new(file).map_err(|e| e.to_string())?;
+    let dir = tempfile::Builder::new()
+        .prefix("sweep-runner")
+        .tempdir()
+        .map_err(|e| e.to_string())?;
+    let mut description = String::new();
+    std::io::Read::read_to_string(
+        &mut archive
+            .by_name("modelDescription.xml")
+            .map_err(|e| format!("modelDescription.xml: {e}"))?,
+        &mut description,
+    )
+    .map_err(|e| e.to_string())?;
+    std::fs::write(dir.path().join("modelDescription.xml"), &description)
+        .map_err(|e| e.to_string())?;
+    let import = <Fmi2Import as FmiImport>::new(dir, &description).map_err(|e| e.to_string())?;
+    let id = import
+        .model_description()
+        .co_simulation
+        .as_ref()
+        .map(|cs| cs.model_identifier.clone())
+        .ok_or("the FMU has no co-simulation interface")?;
+    let library = import.shared_lib_path(&id).map_err(|e| e.to_string())?;
+    let binaries = library.parent().ok_or("no binary folder")?.to_path_buf();
+    for i in 0..archive.len() {
+        let mut entry = archive.by_index(i).map_err(|e| e.to_string())?;
+        // Names that would leave the folder are not extracted (nor needed).
+        let Some(name) = entry.enclosed_name() else {
+            continue;
+        };
+        if entry.is_dir() || !(name.starts_with(&binaries) || name.starts_with("resources")) {
+            continue;
+        }
+        let target = import.archive_path().join(&name);
+        if let Some(parent) = target.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
+        }
+        let mut out = std::fs::File::create(&target).map_err(|e| e.to_string())?;
+        std::io::copy(&mut entry, &mut out).map_err(|e| format!("{}: {e}", name.display()))?;
+    }
+    Ok(import)
+}
+
 fn main() {
     log::set_logger(&Collect).expect("the only logger");
     log::set_max_level(log::LevelFilter::Trace);
@@ -222,7 +271,7 @@ fn main() {
     };
     let import = |name: &str| {
         let path = Path::new(&dir).join(format!("{name}.fmu"));
-        fmi::import::from_path(&path).unwrap_or_else(|e| {
+        import_for_this_machine(&path).unwrap_or_else(|e| {
             eprintln!("sweep-runner: cannot import {}: {e}", path.display());
             std::process::exit(2);
         })
