@@ -2,8 +2,9 @@
 
 The paper's move (8 m in x, 4 m in y, kinematic drives: the carts follow the shaped
 acceleration reference exactly) while the rope is shortened from 2.5 m to 1.9 m at
-0.2 m/s between t = 5 s and t = 8 s (0.2 s cosine blends centred on both ends of the
-rope-speed ramp, so the rope travels exactly 0.6 m). Per design (ZV, ZVD, EI) three
+0.2 m/s between t = 6 s and t = 9 s, the move starting at 1 s (0.2 s cosine blends centred on both ends of the
+rope-speed ramp, so the rope travels exactly 0.6 m): MotionProfile's hoist, whose
+l_dot_ref and l_ddot_ref drive the crane's l_dot and its derivative. Per design (ZV, ZVD, EI) three
 shapers: designed for 2.5 m, designed for 1.9 m, and tracking the crane's pendulum
 frequency f_pendulum = sqrt(g / l_rope) / (2 pi) (input f_n_in), the latter in the plain
 and in the Jacobian-weighted form. Reported per axis: the residual swing, the carts' final
@@ -23,8 +24,15 @@ from paper import SHAPER_ITEMS, G, front_door, load, parallel, start
 
 L_START, L_END = 2.5, 1.9
 HOIST_SPEED = 0.2  # m/s, rope shortening
-HOIST_START, HOIST_END = 5.0, 8.0
+# The move starts at 1 s, from rest: a master that hands the profile's outputs to the
+# shaper during initialization (OSP libcosim, ecos) would otherwise give the shaper a_max
+# as the acceleration it "has rested at" before t = 0 (the profile's acceleration at a
+# corner is that of the segment starting there).
+T_START = 1.0  # s
+HOIST_START = 6.0  # s, the centre of the first blend (the hoist ends at 9 s)
 BLEND = 0.2  # s, cosine blend centred on each end of the rope-speed ramp
+# MotionProfile's hoist parameters for this move.
+HOIST = {"t_start": T_START, "hoist_start": HOIST_START, "hoist_change": L_END - L_START, "hoist_speed": HOIST_SPEED, "hoist_blend": BLEND}
 TARGET = (8.0, 4.0)  # the profile's move, m
 KINEMATIC = 3  # OverheadCrane `mode` item
 # The communication step. The crane holds the shaped acceleration over a step, so each
@@ -38,25 +46,6 @@ STOP_TIME = 60.0
 def frequency(l):
     """Small-swing pendulum frequency of a rope of length l, Hz."""
     return math.sqrt(G / l) / (2.0 * math.pi)
-
-
-def blend(t, centre):
-    """0 before centre - BLEND/2, 1 after centre + BLEND/2, a half cosine in between."""
-    x = min(max((t - centre) / BLEND + 0.5, 0.0), 1.0)
-    return 0.5 * (1.0 - math.cos(math.pi * x))
-
-
-def blend_rate(t, centre):
-    """d blend / dt."""
-    x = (t - centre) / BLEND + 0.5
-    return 0.5 * math.pi / BLEND * math.sin(math.pi * x) if 0.0 < x < 1.0 else 0.0
-
-
-def rope_speed(t):
-    """l_dot(t) (negative: hoisting up) and its derivative."""
-    value = -HOIST_SPEED * (blend(t, HOIST_START) - blend(t, HOIST_END))
-    rate = -HOIST_SPEED * (blend_rate(t, HOIST_START) - blend_rate(t, HOIST_END))
-    return value, rate
 
 
 @dataclass(frozen=True)
@@ -113,7 +102,7 @@ def simulate(case, stop_time=STOP_TIME):
     shaper = load("InputShaper", "shaper")
     crane = load("OverheadCrane", "crane")
     try:
-        start(profile, {})
+        start(profile, HOIST)
         start(shaper, shaper_parameters(case))
         start(crane, {"mode": KINEMATIC, "l": L_START})
         return record(case, profile, shaper, crane, stop_time)
@@ -125,6 +114,7 @@ def simulate(case, stop_time=STOP_TIME):
 def record(case, profile, shaper, crane, stop_time):
     tracking = case.variant.startswith("tracking")
     p_out = [profile.vr["a_x_ref"], profile.vr["a_y_ref"]]
+    rope_ref = [profile.vr["l_dot_ref"], profile.vr["l_ddot_ref"]]
     s_in, s_out = [shaper.vr["u_x"], shaper.vr["u_y"]], [shaper.vr["y_x"], shaper.vr["y_y"]]
     f_in = [shaper.vr["f_n_in"]]
     c_in = [crane.vr["a_x"], crane.vr["a_y"]]
@@ -133,7 +123,7 @@ def record(case, profile, shaper, crane, stop_time):
     c_out = [crane.vr[n] for n in names]
     # Every variant is judged from the end of the longest shaped reference: the profile
     # plus the shaper designed for the longer rope (the slower mode, the longer delays).
-    window_start = profile.real("duration") + 0.5 * shaper_span(case) / frequency(L_START)
+    window_start = T_START + profile.real("duration") + 0.5 * shaper_span(case) / frequency(L_START)
     n = int(round(stop_time / H))
     time = np.arange(n + 1) * H
     out = np.empty((n + 1, len(names)))
@@ -143,7 +133,7 @@ def record(case, profile, shaper, crane, stop_time):
             shaper.slave.setReal(f_in, [out[k, 7]])
         shaper.slave.setReal(s_in, profile.slave.getReal(p_out))
         crane.slave.setReal(c_in, shaper.slave.getReal(s_out))
-        speed, rate = rope_speed(t)
+        speed, rate = profile.slave.getReal(rope_ref)
         crane.slave.setReal(l_dot, [speed])
         crane.slave.setRealInputDerivatives(l_dot, [1], [rate])
         if k < n:

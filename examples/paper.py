@@ -167,6 +167,9 @@ def record(case, profile, shaper, crane, stop_time):
     s_in, s_out = [shaper.vr["u_x"], shaper.vr["u_y"]], [shaper.vr["y_x"], shaper.vr["y_y"]]
     c_in = [crane.vr[n] for n in sink]
     c_out = [crane.vr[n] for n in ("theta_x", "theta_y", "x", "y")]
+    # With a hoist (MotionProfile's hoist_change), the profile's rope speed drives the
+    # crane's l_dot, set after the carts' inputs; without one no call is made.
+    rope = ([profile.vr["l_dot_ref"]], [crane.vr["l_dot"]]) if profile.real("hoist_change") != 0.0 else None
     # The profile starts at t = 0; the shaper lengthens it by its duration.
     reference_end = profile.real("duration") + shaper.real("duration")
     n = int(round(stop_time / H))
@@ -175,13 +178,15 @@ def record(case, profile, shaper, crane, stop_time):
     out = np.empty((n + 1, 4))
     fmi2 = _fmi2_calls((profile, shaper, crane))
     if fmi2 is not None:
-        _record_fmi2(fmi2, (p_out, s_in, s_out, c_in, c_out), time.tolist(), reference, out)
+        _record_fmi2(fmi2, (p_out, s_in, s_out, c_in, c_out), rope, time.tolist(), reference, out)
     else:
         for k, t in enumerate(time):
             u = profile.slave.getReal(p_out)
             shaper.slave.setReal(s_in, u)
             y = shaper.slave.getReal(s_out)
             crane.slave.setReal(c_in, y)
+            if rope:
+                crane.slave.setReal(rope[1], profile.slave.getReal(rope[0]))
             reference[k] = y
             out[k] = crane.slave.getReal(c_out)
             if k < n:
@@ -215,10 +220,11 @@ def _fmi2_calls(slaves):
     return calls
 
 
-def _record_fmi2(calls, vrs, times, reference, out):
+def _record_fmi2(calls, vrs, rope, times, reference, out):
     """record's loop through the raw calls: the same FMI calls in the same order with the
     same values, the outputs read straight into `reference` and `out`; a call returning
-    fmi2Discard or worse raises FMICallException as fmpy does, the next call not made."""
+    fmi2Discard or worse raises FMICallException as fmpy does, the next call not made.
+    `rope`, if not None, is (profile's l_dot_ref, crane's l_dot) passed on each step."""
     (cp, get_p, _, step_p), (cs, get_s, set_s, step_s), (cc, get_c, set_c, step_c) = calls
     arrays = [(ctypes.c_uint32 * len(v))(*v) for v in vrs]
     p_out, s_in, s_out, c_in, c_out = (ctypes.addressof(a) for a in arrays)
@@ -230,6 +236,10 @@ def _record_fmi2(calls, vrs, times, reference, out):
     ref_at, out_at = reference.ctypes.data, out.ctypes.data
     ref_row, out_row = reference.strides[0], out.strides[0]
     last = len(times) - 1
+    l_dot = (ctypes.c_double * 1)()
+    l_dot_at = ctypes.addressof(l_dot)
+    rope_vrs = [(ctypes.c_uint32 * 1)(*v) for v in rope] if rope else []  # kept alive here
+    rope_in, rope_out = (ctypes.addressof(a) for a in rope_vrs) if rope else (None, None)
 
     # A status above fmi2Warning (Discard, Error, Fatal, Pending) stops the loop.
     for k, t in enumerate(times):
@@ -242,6 +252,11 @@ def _record_fmi2(calls, vrs, times, reference, out):
             raise FMICallException("fmi2GetReal", status)
         if (status := set_c(cc, c_in, n_ci, y_at)) > 1:
             raise FMICallException("fmi2SetReal", status)
+        if rope:
+            if (status := get_p(cp, rope_in, 1, l_dot_at)) > 1:
+                raise FMICallException("fmi2GetReal", status)
+            if (status := set_c(cc, rope_out, 1, l_dot_at)) > 1:
+                raise FMICallException("fmi2SetReal", status)
         if (status := get_c(cc, c_out, n_co, out_at + k * out_row)) > 1:
             raise FMICallException("fmi2GetReal", status)
         if k < last:

@@ -9,7 +9,9 @@ The sweep definition (TOML) names the axes and their values, a list (`l = [1.9, 
 a range (`l = {from = 1.5, to = 3.5, steps = 9}`); every combination is one case. Axes:
 `l`, `m` (the crane's rope length and payload), `shaper` (InputShaper's design names),
 `drive` (`PD` or `kinematic`), `f_n_error` (the shaper designed for f_n (1 + error) of the
-2.5 m rope), `zeta`, `V_tol`, `X`, `Y` (the move), plus fixed `stop_time`.
+2.5 m rope), `zeta`, `V_tol`, `X`, `Y` (the move), `hoist` (the rope length change of
+MotionProfile's hoist during the move, from 5 s at 0.2 m/s; 0, the default, is none), plus
+fixed `stop_time`.
 
 Results: one Parquet dataset (a folder of part files, pyarrow) with one row per case and
 axis: every input, the residual swing (largest |theta| over the 70 s after the shaped
@@ -44,7 +46,7 @@ FMUS = ("MotionProfile", "InputShaper", "OverheadCrane")
 RUNNER = "sweep-runner"  # the native runner's binary (cargo build --release -p sweep-runner)
 DIGEST = "digest"  # the archives' hash, computed once by the client, keys the worker's folder
 RUNNER_TIMEOUT = 120  # s a case at most: a case takes well under 1 s
-AXES = ("l", "m", "shaper", "drive", "f_n_error", "zeta", "V_tol", "X", "Y")
+AXES = ("l", "m", "shaper", "drive", "f_n_error", "zeta", "V_tol", "X", "Y", "hoist")
 DEFAULTS = {
     "l": paper.L_DESIGN,
     "m": paper.M_NOMINAL,
@@ -55,6 +57,7 @@ DEFAULTS = {
     "V_tol": 0.05,
     "X": 8.0,
     "Y": 4.0,
+    "hoist": 0.0,
 }
 COLUMNS = (
     "case_id", "axis", *AXES, "residual_deg", "max_swing_deg", "move_time_s", "error",
@@ -110,7 +113,10 @@ def read_definition(path):
 def case_id(case, stop_time):
     """A stable id of the case's inputs and stop time: the same case always gets the same
     id, and a changed stop time makes the rows of the old one not count."""
-    text = json.dumps({"stop_time": stop_time, **{a: case[a] for a in AXES}}, sort_keys=True)
+    # An axis at its default that older sweeps did not have (the hoist) is left out, so
+    # that their datasets keep their ids.
+    given = {a: case[a] for a in AXES if not (a == "hoist" and case[a] == DEFAULTS[a])}
+    text = json.dumps({"stop_time": stop_time, **given}, sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
@@ -154,7 +160,7 @@ def run_case(case, fmu_dir, stop_time):
     """The rows (one per axis) of one case, or rows carrying the failure's message."""
     plant = paper.Case(case["shaper"], case["drive"], l=case["l"], m=case["m"])
     extra = {
-        "MotionProfile": {"X": case["X"], "Y": case["Y"]},
+        "MotionProfile": {"X": case["X"], "Y": case["Y"], "hoist_change": case["hoist"]},
         "InputShaper": {"zeta": case["zeta"], "V_tol": case["V_tol"]},
     }
     f_n = paper.F_N_DESIGN * (1.0 + case["f_n_error"])
@@ -189,7 +195,7 @@ def native_case(case, stop_time):
         "case_id": case["case_id"], "l": case["l"], "m": case["m"],
         "shaper": paper.SHAPER_ITEMS[case["shaper"]], "f_n": paper.F_N_DESIGN * (1.0 + case["f_n_error"]),
         "zeta": case["zeta"], "V_tol": case["V_tol"], "drive": paper.DRIVES[case["drive"]],
-        "X": case["X"], "Y": case["Y"], "h": paper.H, "stop_time": stop_time, "window": paper.RESIDUAL_WINDOW,
+        "X": case["X"], "Y": case["Y"], "hoist": case["hoist"], "h": paper.H, "stop_time": stop_time, "window": paper.RESIDUAL_WINDOW,
     }  # fmt: skip
 
 
@@ -252,7 +258,7 @@ def write_part(out, rows):
 def schema():
     import pyarrow as pa
 
-    numbers = {"l", "m", "f_n_error", "zeta", "V_tol", "X", "Y", "residual_deg", "max_swing_deg", "move_time_s"}
+    numbers = {"l", "m", "f_n_error", "zeta", "V_tol", "X", "Y", "hoist", "residual_deg", "max_swing_deg", "move_time_s"}
     return pa.schema([(c, pa.float64() if c in numbers else pa.string()) for c in COLUMNS])
 
 
@@ -277,7 +283,7 @@ def percent_of_unshaped(rows):
     """(row, residual in % of the unshaped case of the same plant and move) for every shaped
     row whose unshaped case is in the dataset; the worse axis of each case."""
     def plant(r):
-        return (r["drive"], r["l"], r["m"], r["X"], r["Y"], r["axis"])
+        return (r["drive"], r["l"], r["m"], r["X"], r["Y"], r["hoist"], r["axis"])
 
     unshaped = {plant(r): r["residual_deg"] for r in rows if r["shaper"] == "none" and not r["error"]}
     worst = {}
@@ -329,7 +335,7 @@ def report(out, rows):
     def nominal(r):
         # The maps show l x m with every other axis at its default (or its one value).
         return all(r[a] == DEFAULTS[a] or len({q[a] for q, _ in shaped}) == 1
-                   for a in ("f_n_error", "zeta", "V_tol", "X", "Y"))  # fmt: skip
+                   for a in ("f_n_error", "zeta", "V_tol", "X", "Y", "hoist"))  # fmt: skip
 
     for drive in drives:
         cells = [(r, v) for r, v in shaped if r["drive"] == drive and nominal(r)]
@@ -368,7 +374,9 @@ def report(out, rows):
                 ax.plot(ratio, v, "k-", lw=1, label="linear V (eq. 4)")
                 linear = band_width(list(zip(ratio, v)))
             for drive, marker in zip(drives, "o^"):
-                pts = [(frequency_ratio(r), v) for r, v in shaped if r["shaper"] == design and r["drive"] == drive]
+                # A hoisting case has no one frequency: it is left out of the curve.
+                pts = [(frequency_ratio(r), v) for r, v in shaped
+                       if r["shaper"] == design and r["drive"] == drive and r["hoist"] == 0.0]  # fmt: skip
                 if pts:
                     ax.plot(*zip(*sorted(pts)), marker, ms=3, label=drive)
                     summary.append({"design": design, "drive": drive, "measured_I5": round(band_width(pts), 4),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionProfile" guid="{fddbe30c-8ac2-6d97-18c1-45185b6a5f47}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionProfile" guid="{a325c68b-d6d5-3f08-092e-5b41edd01218}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MotionProfile" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -62,6 +62,24 @@
     <ScalarVariable name="duration" valueReference="12" description="Duration of the move: time from t_start until both axes have finished" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
+    <ScalarVariable name="hoist_start" valueReference="13" description="Hoist: centre of the blend in which the rope speed rises (finite)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="hoist_change" valueReference="14" description="Hoist: rope length change, negative to hoist up (finite); 0, the default, is no hoist" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hoist_speed" valueReference="15" description="Hoist: rope speed between the blends (&gt; 0); the hoist lasts |hoist_change| / hoist_speed between the blends&apos; centres" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="hoist_blend" valueReference="16" description="Hoist: duration of each half-cosine blend of the rope speed, centred on its corner, in [0, |hoist_change| / hoist_speed]; the rope travels exactly hoist_change" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_dot_ref" valueReference="17" description="Rope speed reference (positive paying out), for the crane&apos;s l_dot" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_ddot_ref" valueReference="18" description="Rope acceleration reference: the derivative of l_dot_ref" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -72,6 +90,8 @@
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -82,6 +102,8 @@
       <Unknown index="11"/>
       <Unknown index="12"/>
       <Unknown index="13"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{bd27e196-4152-8d71-1861-9132360ec163}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{a2302368-1861-334b-5f68-08ab2f071b36}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -198,6 +198,12 @@
     </ScalarVariable>
     <ScalarVariable name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest, m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode_item" valueReference="45" description="mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,7 +1,9 @@
 //! fmu-build: compiles each FMU's FMI 2.0 and FMI 3.0 cdylibs in release mode for every
 //! platform this machine can build (x86_64 Linux and, cross-compiled, Windows and aarch64
 //! Linux), packages the FMI 2.0 archives into `target/fmu/` and the FMI 3.0 ones into
-//! `target/fmu/fmi3/`, then the system of all three, `target/fmu/CraneSystem.ssp`.
+//! `target/fmu/fmi3/`, then the systems of all three, `target/fmu/CraneSystem.ssp` (the
+//! paper's experiment) and `target/fmu/CraneHoistingSystem.ssp` (hoisting while
+//! travelling, the shaper following the crane's pendulum frequency).
 //!
 //! ```text
 //! cargo run -p fmu-build --release                          # every FMU, every platform it can
@@ -16,6 +18,7 @@ mod documentation;
 mod merge;
 mod platform;
 mod ssp;
+mod systems;
 mod version;
 
 use antisway::fmi2::model_description;
@@ -176,25 +179,27 @@ fn build_all(requested_platforms: Option<&str>) -> Result<(), String> {
         }
     }
     let out_dir = Version::Fmi2.out_dir(&target);
-    let system = &ssp::CRANE_SYSTEM;
-    match ssp::write(system, &out_dir, FMUS)? {
-        ssp::Outcome::Written(path) => {
-            let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
-            let shown = path.strip_prefix(&root).unwrap_or(&path);
-            println!(
-                "  {}  {} kB  SSP 1.0: {}",
-                shown.display(),
-                size.div_ceil(1024),
-                system
-                    .components
-                    .iter()
-                    .map(|c| c.name)
-                    .collect::<Vec<_>>()
-                    .join(" -> ")
-            );
-        }
-        ssp::Outcome::Skipped(reason) => {
-            println!("Not built: {} ({reason})", ssp::file_name(system));
+    for system in systems::SYSTEMS {
+        match ssp::write(system, &out_dir, FMUS)? {
+            ssp::Outcome::Written(path) => {
+                let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+                let shown = path.strip_prefix(&root).unwrap_or(&path);
+                println!(
+                    "  {}  {} kB  SSP 1.0: {} connections between {}",
+                    shown.display(),
+                    size.div_ceil(1024),
+                    system.connections.len(),
+                    system
+                        .components
+                        .iter()
+                        .map(|c| c.name)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                );
+            }
+            ssp::Outcome::Skipped(reason) => {
+                println!("Not built: {} ({reason})", ssp::file_name(system));
+            }
         }
     }
     Ok(())

@@ -1,12 +1,11 @@
-//! `CraneSystem.ssp`: the paper's experiment as an SSP 1.0 system of the three FMUs,
-//! MotionProfile -> InputShaper -> OverheadCrane (position mode).
+//! The SSP 1.0 writer: a [`System`] (what is wired and bound, see
+//! [`crate::systems`]) as `<name>.ssp`, holding `SystemStructure.ssd` and the FMUs under
+//! `resources/`.
 //!
-//! The archive holds `SystemStructure.ssd` and the FMUs under `resources/`. The SSD is
-//! generated from the interface tables of the catalogue, so it cannot drift from the
-//! FMUs: every connector's name, kind and type is a variable of the FMU, every connection
-//! joins an output to an input of the same base type, every bound value is a finite
-//! number for a Real parameter, and every Enumeration the system relies on has the
-//! needed start value (all checked before anything is written).
+//! The SSD is generated from the interface tables of the catalogue, so it cannot drift
+//! from the FMUs: every connector's name, kind and type is a variable of the FMU, every
+//! connection joins an output to an input of the same base type, and every bound value
+//! has the type and range of its parameter (all checked before anything is written).
 //!
 //! What each importer needs, and how the SSD provides it:
 //!
@@ -17,19 +16,20 @@
 //!   `oms:SimulationInformation` / `oms:FixedStepMaster`), without which OMSimulator
 //!   refuses the SSD; the DefaultExperiment carries the OSP annotation
 //!   (`com.opensimulationplatform`, `osp:FixedStepAlgorithm`) from which libcosim takes
-//!   its step size. Both use the same communication step [`STEP_SIZE`].
+//!   its step size. Both use the system's communication step.
 //! - Connectors are written for every parameter, calculated parameter and output of
 //!   each FMU, and for the inputs the system connects. Unconnected inputs are left out
 //!   (they keep their start values): fmpy's SSP master pairs every input connector with
 //!   a connection and mis-wires one that has none. Enumeration variables get no
 //!   connector: an `ssc:Integer` connector would contradict the FMU's type (an error in
 //!   SSP 1.0) and libcosim's SSP parser aborts on `ssc:Enumeration`.
-//! - The paper's Real parameters are inline `ParameterBindings` of each component, one
-//!   parameter set called [`PARAMETER_SET`]. Enumeration parameters (the shaper design,
-//!   the drive mode) are not bound: libcosim ignores FMI 2.0 Enumeration variables and
-//!   ecos finds no Integer variable of that name, so a binding would change the system
-//!   in fmpy and OMSimulator but not in those two. The system instead relies on the FMUs'
-//!   start values (ZV shaper, position mode), and the build fails if those change.
+//! - Parameters are inline `ParameterBindings` of each component (`ssv:Real`,
+//!   `ssv:Integer`, `ssv:Boolean`), one parameter set per system. An Enumeration
+//!   parameter is bound through its Integer alias (`mode_item`, `shaper_item`, ...:
+//!   0 keeps the Enumeration, an item number overrides it), because libcosim ignores FMI
+//!   2.0 Enumeration variables and ecos finds no Integer variable of that name: a binding
+//!   of the Enumeration itself would change the system in fmpy and OMSimulator but not in
+//!   those two. Binding an Enumeration directly is refused.
 //! - The XML uses the prefixes `ssd`, `ssc` and `ssv` literally: libcosim and ecos match
 //!   element names with their prefixes, not by namespace.
 
@@ -41,16 +41,16 @@ use antisway::fmi2::model_description::GENERATION_TOOL;
 use antisway::xml::{attr, document, element, empty, Xml};
 use std::path::{Path, PathBuf};
 
-/// The communication step of the fixed-step masters, in seconds.
-pub const STEP_SIZE: f64 = 0.01;
-
-/// The stop time of the DefaultExperiment, in seconds: the shaped move ends at about
-/// 21.8 s (20.24 s of profile plus half a pendulum period, 1.59 s, of ZV shaper; 23.4 s
-/// with the one-period EI or ZVD shaper), followed by 70 s of residual swing.
-pub const STOP_TIME: f64 = 95.0;
-
-/// The name of the parameter set that holds the paper's parameters.
-pub const PARAMETER_SET: &str = "paper";
+/// A value a system binds to a parameter, of the parameter's base type.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Binding {
+    /// An `ssv:Real` for a Real parameter.
+    Real(f64),
+    /// An `ssv:Integer` for an Integer parameter (an Enumeration's alias among them).
+    Integer(i32),
+    /// An `ssv:Boolean` for a Boolean parameter.
+    Boolean(bool),
+}
 
 /// One component of the system: an instance of an FMU of the catalogue.
 #[derive(Debug)]
@@ -59,17 +59,24 @@ pub struct Component {
     pub name: &'static str,
     /// The FMU's model identifier (its file is `resources/<model>.fmu`).
     pub model: &'static str,
-    /// The Real parameter values the system binds.
-    pub parameters: &'static [(&'static str, f64)],
-    /// The Enumeration parameters the system relies on, with the item it needs: these
-    /// must be the FMU's start values (they are not bound, see the module notes).
-    pub enumerations: &'static [(&'static str, &'static str)],
+    /// The parameter values the system binds, in groups (shared groups such as the
+    /// paper's crane are written once).
+    pub parameters: &'static [&'static [(&'static str, Binding)]],
+}
+
+impl Component {
+    /// Every binding, group after group.
+    fn bindings(&self) -> impl Iterator<Item = (&'static str, Binding)> + '_ {
+        self.parameters
+            .iter()
+            .flat_map(|group| group.iter().copied())
+    }
 }
 
 /// A connection from an output to an input: (element, connector) -> (element, connector).
 pub type Connection = ((&'static str, &'static str), (&'static str, &'static str));
 
-/// A system: components and the connections between them.
+/// A system: components, the connections between them, and its experiment.
 #[derive(Debug)]
 pub struct System {
     /// The name of the SSD and of its system.
@@ -80,59 +87,13 @@ pub struct System {
     pub components: &'static [Component],
     /// The connections.
     pub connections: &'static [Connection],
+    /// The communication step of the fixed-step masters \[s\].
+    pub step_size: f64,
+    /// The stop time of the DefaultExperiment \[s\].
+    pub stop_time: f64,
+    /// The name of the parameter set that holds the bindings.
+    pub parameter_set: &'static str,
 }
-
-/// The paper's experiment: Profile -> Shaper -> Crane.
-pub const CRANE_SYSTEM: System = System {
-    name: "CraneSystem",
-    description: "Anti-sway input shaping of an overhead crane: a trapezoidal motion profile, shaped by a ZV shaper, drives the crane's position loops",
-    components: COMPONENTS,
-    connections: CONNECTIONS,
-};
-
-/// The components: the paper's scenario (Table 1, an 8 m by 4 m move, a ZV shaper
-/// designed for l = 2.5 m, the crane in position mode).
-const COMPONENTS: &[Component] = &[
-    Component {
-        name: "Profile",
-        model: "MotionProfile",
-        parameters: &[
-            ("X", 8.0),
-            ("Y", 4.0),
-            ("v_max", 0.525),
-            ("a_max", 0.105),
-            ("t_start", 0.0),
-        ],
-        enumerations: &[],
-    },
-    Component {
-        name: "Shaper",
-        model: "InputShaper",
-        parameters: &[("f_n", 0.3153), ("zeta", 0.0), ("V_tol", 0.05)],
-        enumerations: &[("shaper", "ZV")],
-    },
-    Component {
-        name: "Crane",
-        model: "OverheadCrane",
-        parameters: &[
-            ("M_x", 10000.0),
-            ("M_y", 2000.0),
-            ("m", 7000.0),
-            ("l", 2.5),
-            ("g", 9.81),
-        ],
-        enumerations: &[("mode", "position")],
-    },
-];
-
-/// The connections: the profile's positions through the shaper into the crane's
-/// position references.
-const CONNECTIONS: &[Connection] = &[
-    (("Profile", "x_ref"), ("Shaper", "u_x")),
-    (("Profile", "y_ref"), ("Shaper", "u_y")),
-    (("Shaper", "y_x"), ("Crane", "x_ref")),
-    (("Shaper", "y_y"), ("Crane", "y_ref")),
-];
 
 /// What [`write`] did.
 #[derive(Debug, PartialEq, Eq)]
@@ -188,44 +149,34 @@ fn variable(
     })
 }
 
-/// Check that `v` is a Real parameter and `value` a finite number.
-fn check_real(v: &Variable, value: f64, owner: &str) -> Result<(), String> {
+/// Check that `v` is a parameter of the binding's type and the value within its range.
+fn check_binding(v: &Variable, binding: Binding, owner: &str) -> Result<(), String> {
     let name = format!("{owner}.{}", v.name);
-    match (v.causality, v.kind) {
-        (Causality::Parameter, Kind::Real { .. }) if value.is_finite() => Ok(()),
-        (Causality::Parameter, Kind::Real { .. }) => Err(format!("{name}: {value} is not finite")),
-        _ => Err(format!("{name} is bound but is not a Real parameter")),
+    if v.causality != Causality::Parameter {
+        return Err(format!("{name} is bound but is not a parameter"));
     }
-}
-
-/// Check that `v` is an Enumeration parameter whose start value is `item`.
-fn check_enumeration(v: &Variable, item: &str, owner: &str) -> Result<(), String> {
-    let name = format!("{owner}.{}", v.name);
-    let Kind::Enumeration {
-        declared_type,
-        start,
-    } = v.kind
-    else {
-        return Err(format!("{name} is not an Enumeration"));
-    };
-    let wanted = declared_type
-        .items
-        .iter()
-        .position(|i| i.name == item)
-        .ok_or_else(|| {
-            format!(
-                "{name}: {item} is not an item of {} ({})",
-                declared_type.name,
-                declared_type.allowed()
-            )
-        })?;
-    if v.causality != Causality::Parameter || start != Some(wanted as i32 + 1) {
-        return Err(format!(
-            "{name}: the system needs {item}, which must be the FMU's start value: \
-             libcosim and ecos cannot set Enumeration variables, so the SSP does not bind it"
-        ));
+    match (v.kind, binding) {
+        (Kind::Real { .. }, Binding::Real(x)) if x.is_finite() => Ok(()),
+        (Kind::Real { .. }, Binding::Real(x)) => Err(format!("{name}: {x} is not finite")),
+        (Kind::Integer { min, max, .. }, Binding::Integer(k)) => {
+            let (low, high) = (min.unwrap_or(i32::MIN), max.unwrap_or(i32::MAX));
+            if (low..=high).contains(&k) {
+                Ok(())
+            } else {
+                Err(format!("{name}: {k} is outside [{low}, {high}]"))
+            }
+        }
+        (Kind::Boolean { .. }, Binding::Boolean(_)) => Ok(()),
+        (Kind::Enumeration { .. }, _) => Err(format!(
+            "{name} is an Enumeration: bind its Integer alias {}_item instead \
+             (libcosim and ecos cannot set Enumeration variables)",
+            v.name
+        )),
+        (kind, binding) => Err(format!(
+            "{name} is a {:?} parameter, bound with {binding:?}",
+            kind.base_type()
+        )),
     }
-    Ok(())
 }
 
 /// Check the system against the interfaces: components unique, connections from an
@@ -238,13 +189,9 @@ fn check(system: &System, placed: &[Placed]) -> Result<(), String> {
         {
             return Err(format!("component name {} is not unique", p.component.name));
         }
-        for &(name, value) in p.component.parameters {
+        for (name, binding) in p.component.bindings() {
             let v = variable(placed, (p.component.name, name))?;
-            check_real(v, value, p.component.name)?;
-        }
-        for &(name, item) in p.component.enumerations {
-            let v = variable(placed, (p.component.name, name))?;
-            check_enumeration(v, item, p.component.name)?;
+            check_binding(v, binding, p.component.name)?;
         }
     }
     for (k, &(start, end)) in system.connections.iter().enumerate() {
@@ -303,20 +250,31 @@ fn connector_type(w: &mut Xml, v: &Variable) {
     }
 }
 
-fn parameter_bindings(w: &mut Xml, p: &Placed) {
-    if p.component.parameters.is_empty() {
+fn parameter_bindings(w: &mut Xml, system: &System, p: &Placed) {
+    if p.component.bindings().next().is_none() {
         return;
     }
     element(w, "ssd:ParameterBindings", &[], |w| {
         element(w, "ssd:ParameterBinding", &[], |w| {
             element(w, "ssd:ParameterValues", &[], |w| {
-                let set = [attr("version", "1.0"), attr("name", PARAMETER_SET)];
+                let set = [attr("version", "1.0"), attr("name", system.parameter_set)];
                 element(w, "ssv:ParameterSet", &set, |w| {
                     element(w, "ssv:Parameters", &[], |w| {
-                        for &(name, value) in p.component.parameters {
-                            element(w, "ssv:Parameter", &[attr("name", name)], |w| {
-                                empty(w, "ssv:Real", &[attr("value", value)]);
-                            });
+                        for (name, binding) in p.component.bindings() {
+                            element(
+                                w,
+                                "ssv:Parameter",
+                                &[attr("name", name)],
+                                |w| match binding {
+                                    Binding::Real(x) => empty(w, "ssv:Real", &[attr("value", x)]),
+                                    Binding::Integer(k) => {
+                                        empty(w, "ssv:Integer", &[attr("value", k)])
+                                    }
+                                    Binding::Boolean(b) => {
+                                        empty(w, "ssv:Boolean", &[attr("value", b)])
+                                    }
+                                },
+                            );
                         }
                     });
                 });
@@ -344,7 +302,7 @@ fn component(w: &mut Xml, system: &System, p: &Placed) {
                 element(w, "ssd:Connector", &attributes, |w| connector_type(w, v));
             }
         });
-        parameter_bindings(w, p);
+        parameter_bindings(w, system, p);
     });
 }
 
@@ -374,7 +332,7 @@ fn units(w: &mut Xml, system: &System, placed: &[Placed]) {
 }
 
 /// OMSimulator's solver annotation of the system: a fixed-step master.
-fn openmodelica_annotation(w: &mut Xml) {
+fn openmodelica_annotation(w: &mut Xml, system: &System) {
     element(w, "ssd:Annotations", &[], |w| {
         element(
             w,
@@ -385,7 +343,7 @@ fn openmodelica_annotation(w: &mut Xml) {
                     element(w, "oms:SimulationInformation", &[], |w| {
                         let master = [
                             attr("description", "oms-ma"),
-                            attr("stepSize", STEP_SIZE),
+                            attr("stepSize", system.step_size),
                             attr("absoluteTolerance", 1e-4),
                             attr("relativeTolerance", 1e-4),
                         ];
@@ -398,8 +356,8 @@ fn openmodelica_annotation(w: &mut Xml) {
 }
 
 /// The DefaultExperiment, with libcosim's algorithm annotation.
-fn default_experiment(w: &mut Xml) {
-    let times = [attr("startTime", 0.0), attr("stopTime", STOP_TIME)];
+fn default_experiment(w: &mut Xml, system: &System) {
+    let times = [attr("startTime", 0.0), attr("stopTime", system.stop_time)];
     element(w, "ssd:DefaultExperiment", &times, |w| {
         element(w, "ssd:Annotations", &[], |w| {
             let osp = [attr("type", "com.opensimulationplatform")];
@@ -408,31 +366,12 @@ fn default_experiment(w: &mut Xml) {
                     empty(
                         w,
                         "osp:FixedStepAlgorithm",
-                        &[attr("baseStepSize", STEP_SIZE)],
+                        &[attr("baseStepSize", system.step_size)],
                     );
                 });
             });
         });
     });
-}
-
-/// What the system is, with the Enumeration values it takes from the FMUs.
-fn system_description(system: &System) -> String {
-    let chain: Vec<_> = system.components.iter().map(|c| c.name).collect();
-    let fixed: Vec<_> = system
-        .components
-        .iter()
-        .flat_map(|c| {
-            c.enumerations
-                .iter()
-                .map(move |(name, item)| format!("{}.{name} = {item}", c.name))
-        })
-        .collect();
-    format!(
-        "{} with the paper's parameters; {} are the FMUs' start values (not bound: libcosim and ecos cannot set Enumeration variables)",
-        chain.join(" -> "),
-        fixed.join(", ")
-    )
 }
 
 /// The SystemStructure.ssd of the placed (and checked) components.
@@ -466,7 +405,7 @@ fn system_structure(system: &System, placed: &[Placed]) -> String {
     document("ssd:SystemStructureDescription", &root, |w| {
         let attributes = [
             attr("name", system.name),
-            attr("description", system_description(system)),
+            attr("description", system.description),
         ];
         element(w, "ssd:System", &attributes, |w| {
             element(w, "ssd:Elements", &[], |w| {
@@ -487,10 +426,10 @@ fn system_structure(system: &System, placed: &[Placed]) -> String {
                     empty(w, "ssd:Connection", &attributes);
                 }
             });
-            openmodelica_annotation(w);
+            openmodelica_annotation(w, system);
         });
         units(w, system, placed);
-        default_experiment(w);
+        default_experiment(w, system);
     })
 }
 
@@ -558,6 +497,7 @@ pub fn write(system: &System, out_dir: &Path, catalogue: &[Fmu]) -> Result<Outco
 mod tests {
     use super::*;
     use crate::catalogue::FMUS;
+    use crate::systems::{CRANE_HOISTING_SYSTEM, CRANE_SYSTEM};
     use quick_xml::events::Event;
     use quick_xml::{Reader, XmlVersion};
     use std::collections::BTreeMap;
@@ -751,40 +691,95 @@ mod tests {
         );
     }
 
-    #[test]
-    fn the_papers_real_parameters_are_bound_and_enumerations_are_not() {
-        let text = crane_ssd();
-        let nodes = nodes(&text);
+    /// The bindings of an SSD, as "Component.name=type:value".
+    fn bindings(text: &str) -> Vec<String> {
+        let nodes = nodes(text);
         let mut bound = Vec::new();
         let mut component = "";
         for (k, n) in nodes.iter().enumerate() {
             match n.name.as_str() {
                 "ssd:Component" => component = n.get("name"),
-                "ssv:ParameterSet" => assert_eq!(n.get("name"), PARAMETER_SET),
                 "ssv:Parameter" => {
                     let value = &nodes[k + 1];
-                    assert_eq!(value.name, "ssv:Real");
                     bound.push(format!(
-                        "{component}.{}={}",
+                        "{component}.{}={}:{}",
                         n.get("name"),
+                        value.name,
                         value.get("value")
                     ));
                 }
                 _ => {}
             }
         }
-        assert!(
-            bound.contains(&"Shaper.f_n=0.3153".to_string()),
-            "{bound:?}"
+        bound
+    }
+
+    #[test]
+    fn parameters_are_bound_with_their_types_and_enumerations_through_their_aliases() {
+        let text = crane_ssd();
+        let bound = bindings(&text);
+        for expected in [
+            "Shaper.f_n=ssv:Real:0.3153",
+            "Profile.X=ssv:Real:8",
+            "Crane.m=ssv:Real:7000",
+            "Shaper.shaper_item=ssv:Integer:2",
+            "Crane.mode_item=ssv:Integer:1",
+        ] {
+            assert!(
+                bound.contains(&expected.to_string()),
+                "{expected}: {bound:?}"
+            );
+        }
+        assert!(!bound.iter().any(|b| b.starts_with("Shaper.shaper=")));
+        let sets: Vec<_> = nodes(&text)
+            .into_iter()
+            .filter(|n| n.name == "ssv:ParameterSet")
+            .map(|n| n.get("name").to_string())
+            .collect();
+        assert_eq!(sets, ["paper"; 3]);
+        let hoisting = bindings(
+            &ssd(&CRANE_HOISTING_SYSTEM, FMUS)
+                .expect("consistent system")
+                .expect("all FMUs in the catalogue"),
         );
-        assert!(bound.contains(&"Profile.X=8".to_string()));
-        assert!(bound.contains(&"Crane.m=7000".to_string()));
-        assert!(!bound.iter().any(|b| b.starts_with("Shaper.shaper")));
-        assert!(!bound.iter().any(|b| b.starts_with("Crane.mode")));
-        let system = nodes.iter().find(|n| n.name == "ssd:System").unwrap();
-        assert!(system
-            .get("description")
-            .contains("Shaper.shaper = ZV, Crane.mode = position"));
+        for expected in [
+            "Shaper.track_frequency=ssv:Boolean:true",
+            "Shaper.jacobian_form=ssv:Boolean:true",
+            "Shaper.shaper_item=ssv:Integer:3",
+            "Crane.mode_item=ssv:Integer:3",
+            "Profile.hoist_change=ssv:Real:-0.6",
+        ] {
+            assert!(
+                hoisting.contains(&expected.to_string()),
+                "{expected}: {hoisting:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_hoisting_system_closes_the_loop_and_has_its_own_experiment() {
+        let text = ssd(&CRANE_HOISTING_SYSTEM, FMUS).unwrap().unwrap();
+        let nodes = nodes(&text);
+        let connection = |from: (&str, &str), to: (&str, &str)| {
+            nodes.iter().any(|n| {
+                n.name == "ssd:Connection"
+                    && (n.get("startElement"), n.get("startConnector")) == from
+                    && (n.get("endElement"), n.get("endConnector")) == to
+            })
+        };
+        assert!(connection(("Crane", "f_pendulum"), ("Shaper", "f_n_in")));
+        assert!(connection(("Profile", "l_dot_ref"), ("Crane", "l_dot")));
+        assert!(connection(("Shaper", "y_x"), ("Crane", "a_x")));
+        let step = nodes
+            .iter()
+            .find(|n| n.name == "osp:FixedStepAlgorithm")
+            .unwrap();
+        assert_eq!(step.get("baseStepSize"), "0.002");
+        let experiment = nodes
+            .iter()
+            .find(|n| n.name == "ssd:DefaultExperiment")
+            .unwrap();
+        assert_eq!(experiment.get("stopTime"), "60");
     }
 
     #[test]
@@ -815,13 +810,11 @@ mod tests {
         name: "Shaper",
         model: "InputShaper",
         parameters: &[],
-        enumerations: &[],
     };
     const CRANE: Component = Component {
         name: "Crane",
         model: "OverheadCrane",
         parameters: &[],
-        enumerations: &[],
     };
 
     fn system(components: &'static [Component], connections: &'static [Connection]) -> System {
@@ -830,6 +823,9 @@ mod tests {
             description: "",
             components,
             connections,
+            step_size: 0.01,
+            stop_time: 1.0,
+            parameter_set: "test",
         }
     }
 
@@ -850,40 +846,39 @@ mod tests {
         );
         assert!(refused(&twice).contains("Crane.x_ref is fed by two connections"));
 
-        const EI: Component = Component {
-            enumerations: &[("shaper", "EI")],
+        const ENUMERATION_BOUND: Component = Component {
+            parameters: &[&[("shaper", Binding::Integer(6))]],
             ..SHAPER
         };
-        let message = refused(&system(&[EI], &[]));
+        let message = refused(&system(&[ENUMERATION_BOUND], &[]));
         assert!(
-            message.contains("Shaper.shaper: the system needs EI"),
+            message.contains("Shaper.shaper is an Enumeration: bind its Integer alias shaper_item"),
             "{message}"
         );
-        assert!(message.contains("libcosim and ecos"));
 
         const NO_SUCH_ITEM: Component = Component {
-            enumerations: &[("shaper", "ZX")],
+            parameters: &[&[("shaper_item", Binding::Integer(11))]],
             ..SHAPER
         };
-        assert!(refused(&system(&[NO_SUCH_ITEM], &[])).contains("ZX is not an item"));
+        assert!(refused(&system(&[NO_SUCH_ITEM], &[])).contains("11 is outside [0, 10]"));
 
-        const REAL_ON_ENUMERATION: Component = Component {
-            parameters: &[("shaper", 6.0)],
+        const REAL_ON_BOOLEAN: Component = Component {
+            parameters: &[&[("track_frequency", Binding::Real(1.0))]],
             ..SHAPER
         };
-        assert!(refused(&system(&[REAL_ON_ENUMERATION], &[])).contains("not a Real parameter"));
+        assert!(refused(&system(&[REAL_ON_BOOLEAN], &[])).contains("is a Boolean parameter"));
 
         const NOT_FINITE: Component = Component {
-            parameters: &[("f_n", f64::NAN)],
+            parameters: &[&[("f_n", Binding::Real(f64::NAN))]],
             ..SHAPER
         };
         assert!(refused(&system(&[NOT_FINITE], &[])).contains("is not finite"));
 
         const OUTPUT_BOUND: Component = Component {
-            parameters: &[("y_x", 1.0)],
+            parameters: &[&[("y_x", Binding::Real(1.0))]],
             ..SHAPER
         };
-        assert!(refused(&system(&[OUTPUT_BOUND], &[])).contains("not a Real parameter"));
+        assert!(refused(&system(&[OUTPUT_BOUND], &[])).contains("is bound but is not a parameter"));
 
         let duplicate = system(&[SHAPER, SHAPER], &[]);
         assert!(refused(&duplicate).contains("Shaper is not unique"));

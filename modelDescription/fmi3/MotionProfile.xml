@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{b5e0ecfe-8724-dc88-8d9e-bb79ad323a24}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{30ff3d60-0a72-4b44-1e1a-d55f0137fbd1}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="MotionProfile" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -29,7 +29,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="30" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="13" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="19" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="X" valueReference="0" description="Target displacement of the x axis (girder) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="8"/>
     <Float64 name="Y" valueReference="1" description="Target displacement of the y axis (trolley) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="4"/>
     <Float64 name="v_max" valueReference="2" description="Cruise velocity of both axes (&gt; 0); a move too short to reach it is triangular" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" min="0" start="0.525"/>
@@ -43,6 +43,12 @@
     <Float64 name="a_y_ref" valueReference="10" description="Acceleration reference, y axis: +-a_max or 0; at a corner the value of the segment that starts there" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
     <Boolean name="done" valueReference="11" description="True once both axes are at rest at their targets" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="duration" valueReference="12" description="Duration of the move: time from t_start until both axes have finished" causality="calculatedParameter" variability="fixed" initial="calculated" declaredType="s"/>
+    <Float64 name="hoist_start" valueReference="13" description="Hoist: centre of the blend in which the rope speed rises (finite)" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="5"/>
+    <Float64 name="hoist_change" valueReference="14" description="Hoist: rope length change, negative to hoist up (finite); 0, the default, is no hoist" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0"/>
+    <Float64 name="hoist_speed" valueReference="15" description="Hoist: rope speed between the blends (&gt; 0); the hoist lasts |hoist_change| / hoist_speed between the blends&apos; centres" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" min="0" start="0.2"/>
+    <Float64 name="hoist_blend" valueReference="16" description="Hoist: duration of each half-cosine blend of the rope speed, centred on its corner, in [0, |hoist_change| / hoist_speed]; the rope travels exactly hoist_change" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.2"/>
+    <Float64 name="l_dot_ref" valueReference="17" description="Rope speed reference (positive paying out), for the crane&apos;s l_dot" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="l_ddot_ref" valueReference="18" description="Rope acceleration reference: the derivative of l_dot_ref" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5" dependencies=""/>
@@ -52,6 +58,8 @@
     <Output valueReference="9" dependencies=""/>
     <Output valueReference="10" dependencies=""/>
     <Output valueReference="11" dependencies=""/>
+    <Output valueReference="17" dependencies=""/>
+    <Output valueReference="18" dependencies=""/>
     <InitialUnknown valueReference="5"/>
     <InitialUnknown valueReference="6"/>
     <InitialUnknown valueReference="7"/>
@@ -60,5 +68,7 @@
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
     <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
   </ModelStructure>
 </fmiModelDescription>

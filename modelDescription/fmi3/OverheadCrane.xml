@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{49f0ae23-59f3-24f1-19db-a8eb05561174}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{aadaecb0-7cb8-7789-9e64-f083d379c67f}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -72,7 +72,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="45" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="47" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="mode" valueReference="0" description="Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)" causality="parameter" variability="fixed" initial="exact" declaredType="DriveMode" start="1"/>
     <Float64 name="M_x" valueReference="1" description="Mass moving along x (girder), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="10000"/>
     <Float64 name="M_y" valueReference="2" description="Mass moving along y (trolley), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="2000"/>
@@ -118,6 +118,8 @@
     <Float64 name="l_rope" valueReference="42" description="Current rope length" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="f_pendulum" valueReference="43" description="Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
     <Float64 name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest, m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Int32 name="mode_item" valueReference="45" description="mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
+    <Int32 name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="25" dependencies=""/>

@@ -124,6 +124,12 @@ mod tests {
     use super::*;
     use crate::crane::Rope;
 
+    /// [`accelerations`] of crane `p` with a fixed rope of length `p.l` at state `s`.
+    fn at(p: &CraneParams, mode: DriveMode, s: &State, u: &InputValues) -> Option<Accelerations> {
+        let eom = EquationsOfMotion::at(p, &Rope::fixed(p.l), s);
+        accelerations(p, mode, &eom, s, u)
+    }
+
     #[test]
     fn inputs_extrapolate_linearly() {
         // x_ref = 1 + 0.5 * 2 = 2; the other values stay at their start.
@@ -156,42 +162,20 @@ mod tests {
         // At rest 0.01 m short of the reference: f_x = K_p_x 0.01 = 16677 N, f_y = 0;
         // with f_max = 1e4 N the force is clipped to 1e4 N.
         let mut p = CraneParams::default();
-        let rope = Rope::fixed(p.l);
         let u = InputValues {
             x_ref: 0.01,
             ..Default::default()
         };
-        let acc = accelerations(
-            &p,
-            DriveMode::Position,
-            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
-            &[0.0; 8],
-            &u,
-        )
-        .unwrap();
+        let acc = at(&p, DriveMode::Position, &[0.0; 8], &u).unwrap();
         assert!((acc.force[0] - 16_677.0).abs() < 1e-6);
         assert_eq!(acc.force[1], 0.0);
         p.f_max = Some(1e4);
-        let acc = accelerations(
-            &p,
-            DriveMode::Position,
-            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
-            &[0.0; 8],
-            &u,
-        )
-        .unwrap();
+        let acc = at(&p, DriveMode::Position, &[0.0; 8], &u).unwrap();
         assert_eq!(acc.force[0], 1e4);
         // The velocity term: x' = 0.01 m/s at the reference gives -K_d_x 0.01 = -2357 N,
         // within the limit.
         let s = [0.01, 0.0, 0.0, 0.0, 0.01, 0.0, 0.0, 0.0];
-        let acc = accelerations(
-            &p,
-            DriveMode::Position,
-            &EquationsOfMotion::at(&p, &rope, &s),
-            &s,
-            &u,
-        )
-        .unwrap();
+        let acc = at(&p, DriveMode::Position, &s, &u).unwrap();
         assert!((acc.force[0] + 0.01 * p.k_d_x).abs() < 1e-9);
     }
 
@@ -202,29 +186,14 @@ mod tests {
             f_max: Some(1e4),
             ..Default::default()
         };
-        let rope = Rope::fixed(p.l);
         let u = InputValues {
             f_x: -5e4,
             a_x: 1.0,
             ..Default::default()
         };
-        let acc = accelerations(
-            &p,
-            DriveMode::Force,
-            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
-            &[0.0; 8],
-            &u,
-        )
-        .unwrap();
+        let acc = at(&p, DriveMode::Force, &[0.0; 8], &u).unwrap();
         assert_eq!(acc.force, [-1e4, 0.0]);
-        let acc = accelerations(
-            &p,
-            DriveMode::Kinematic,
-            &EquationsOfMotion::at(&p, &rope, &[0.0; 8]),
-            &[0.0; 8],
-            &u,
-        )
-        .unwrap();
+        let acc = at(&p, DriveMode::Kinematic, &[0.0; 8], &u).unwrap();
         assert_eq!(acc.q_dd[0], 1.0);
         // With the rope vertical, theta_x'' = -a/l, so F = (M_x + m) a + m l theta_x''
         // = (17000 - 7000) 1 = 10000 N: the payload lags and is not yet carried along.

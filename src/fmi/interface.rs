@@ -297,6 +297,31 @@ impl Variable {
         )
     }
 
+    /// A fixed Integer parameter that stands for the Enumeration parameter of
+    /// `declared_type` in importers that cannot set Enumeration variables (OSP libcosim
+    /// and ecos skip them): 0, its start, leaves the choice to the Enumeration; an item
+    /// number `1 ..= items` overrides it (see [`EnumerationType::choice_or_alias`]).
+    pub const fn enumeration_alias(
+        name: &'static str,
+        vr: ValueReference,
+        declared_type: &'static EnumerationType,
+        description: &'static str,
+    ) -> Self {
+        let kind = Kind::Integer {
+            start: Some(0),
+            min: Some(0),
+            max: Some(declared_type.items.len() as i32),
+        };
+        Self::new(
+            name,
+            vr,
+            Causality::Parameter,
+            Variability::Fixed,
+            kind,
+            description,
+        )
+    }
+
     /// Give a Real variable its SI unit.
     pub const fn unit(mut self, unit: Unit) -> Self {
         if let Kind::Real { unit: u, .. } = &mut self.kind {
@@ -377,6 +402,23 @@ impl EnumerationType {
                     self.allowed()
                 ))
             })
+    }
+
+    /// The choice of the Enumeration variable `(name, value)` and its Integer alias
+    /// `(alias, alias_value)` ([`Variable::enumeration_alias`]): the alias's item where it
+    /// is not 0, the Enumeration's otherwise.
+    pub fn choice_or_alias<T: Copy>(
+        &self,
+        (name, value): (&str, i32),
+        (alias, alias_value): (&str, i32),
+        choices: &[T],
+    ) -> Result<T, ModelError> {
+        match alias_value {
+            0 => self.choice(name, choices, value),
+            item => self
+                .choice(alias, choices, item)
+                .map_err(|e| ModelError::error(format!("{}, or 0 to use {name}", e.message))),
+        }
     }
 
     /// The allowed values in words, such as `1 (none) .. 6 (EI)`.

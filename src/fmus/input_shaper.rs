@@ -51,6 +51,8 @@ pub mod vr {
     pub const F_N_IN: ValueReference = 15;
     /// `duration_max`: the longest delay the shaper may need, s.
     pub const DURATION_MAX: ValueReference = 16;
+    /// `shaper_item`: `shaper` as an Integer, for importers that cannot set Enumerations.
+    pub const SHAPER_ITEM: ValueReference = 17;
 }
 
 /// Design frequency of the paper's crane: sqrt(9.81 / 2.5) / (2 pi) Hz.
@@ -90,7 +92,7 @@ pub static SHAPER_DESIGN: EnumerationType = EnumerationType {
     items: &SHAPER_ITEMS,
 };
 
-static VARIABLES: [Variable; 17] = [
+static VARIABLES: [Variable; 18] = [
     Variable::enumeration_parameter("shaper", vr::SHAPER, &SHAPER_DESIGN, 2, "Shaper design"),
     Variable::real_parameter("f_n", vr::F_N, F_N_START, "Design frequency of the mode to cancel (> 0)")
         .unit(Unit::HERTZ),
@@ -143,7 +145,7 @@ static VARIABLES: [Variable; 17] = [
         "f_n_in",
         vr::F_N_IN,
         F_N_START,
-        "Frequency to track (with track_frequency), >= f_n_min; over each step the shaper's frequency moves linearly to it",
+        "Frequency to track (with track_frequency), >= f_n_min; over each step the shaper's frequency moves linearly to it. 0 stands for no value yet (some masters start connected inputs at 0): the shaper keeps its current frequency",
     )
     .unit(Unit::HERTZ),
     Variable::real_parameter(
@@ -153,6 +155,12 @@ static VARIABLES: [Variable; 17] = [
         "Longest delay the shaper may need (> 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused; it bounds the input history kept to duration_max / step pieces per axis",
     )
     .unit(Unit::SECOND),
+    Variable::enumeration_alias(
+        "shaper_item",
+        vr::SHAPER_ITEM,
+        &SHAPER_DESIGN,
+        "shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 10 (ThreeHumpEI) overrides it",
+    ),
 ];
 
 static INTERFACE: Interface = Interface {
@@ -244,7 +252,13 @@ impl Filter {
                 y.record(t, u_y, s_y);
             }
             Filter::Tracking { shaper, x, y } => {
-                shaper.advance(h, values.real(vr::F_N_IN))?;
+                // 0 is no frequency yet (masters such as fmpy's SSP master start every
+                // connected input at 0 before the first exchange): keep the current one.
+                let frequency = match values.real(vr::F_N_IN) {
+                    0.0 => shaper.clock().frequency(),
+                    f => f,
+                };
+                shaper.advance(h, frequency)?;
                 let horizon = shaper.horizon();
                 x.record(t, u_x, s_x, horizon);
                 y.record(t, u_y, s_y, horizon);
@@ -285,7 +299,11 @@ pub struct InputShaper {
 impl InputShaper {
     /// The designs and filters from `values`, each parameter checked on its own.
     fn build(values: &Values, start_time: f64) -> Result<Self, ModelError> {
-        let kind = SHAPER_DESIGN.choice("shaper", &ShaperKind::ALL, values.integer(vr::SHAPER))?;
+        let kind = SHAPER_DESIGN.choice_or_alias(
+            ("shaper", values.integer(vr::SHAPER)),
+            ("shaper_item", values.integer(vr::SHAPER_ITEM)),
+            &ShaperKind::ALL,
+        )?;
         let (f_n, zeta) = (values.real(vr::F_N), values.real(vr::ZETA));
         let shaper = design(kind, f_n, zeta, values.real(vr::V_TOL))?;
         let omega_n = 2.0 * PI * f_n;

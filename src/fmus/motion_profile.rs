@@ -6,7 +6,7 @@ use crate::fmi::{
     DefaultExperiment, Interface, Model, ModelError, SnapshotError, StateReader, StateWriter,
     TokenCache, Unit, Values, Variable,
 };
-use crate::profile::{Profile, ProfileParams};
+use crate::profile::{Hoist, HoistParams, Profile, ProfileParams};
 
 /// Value references of the MotionProfile FMU (their positions in [`VARIABLES`]).
 pub mod vr {
@@ -37,9 +37,21 @@ pub mod vr {
     pub const DONE: ValueReference = 11;
     /// `duration`: time from `t_start` until both axes have finished.
     pub const DURATION: ValueReference = 12;
+    /// `hoist_start`: centre of the blend that starts the hoist.
+    pub const HOIST_START: ValueReference = 13;
+    /// `hoist_change`: rope length change of the hoist (0: none).
+    pub const HOIST_CHANGE: ValueReference = 14;
+    /// `hoist_speed`: rope speed of the hoist.
+    pub const HOIST_SPEED: ValueReference = 15;
+    /// `hoist_blend`: duration of each blend of the rope speed.
+    pub const HOIST_BLEND: ValueReference = 16;
+    /// `l_dot_ref`: rope speed reference.
+    pub const L_DOT_REF: ValueReference = 17;
+    /// `l_ddot_ref`: rope acceleration reference.
+    pub const L_DDOT_REF: ValueReference = 18;
 }
 
-static VARIABLES: [Variable; 13] = [
+static VARIABLES: [Variable; 19] = [
     Variable::real_parameter("X", vr::X, 8.0, "Target displacement of the x axis (girder) from its start position; negative moves backwards, 0 not at all")
         .unit(Unit::METRE),
     Variable::real_parameter("Y", vr::Y, 4.0, "Target displacement of the y axis (trolley) from its start position; negative moves backwards, 0 not at all")
@@ -67,6 +79,20 @@ static VARIABLES: [Variable; 13] = [
     Variable::boolean_output("done", vr::DONE, "True once both axes are at rest at their targets"),
     Variable::real_calculated("duration", vr::DURATION, "Duration of the move: time from t_start until both axes have finished")
         .unit(Unit::SECOND),
+    Variable::real_parameter("hoist_start", vr::HOIST_START, 5.0, "Hoist: centre of the blend in which the rope speed rises (finite)")
+        .unit(Unit::SECOND),
+    Variable::real_parameter("hoist_change", vr::HOIST_CHANGE, 0.0, "Hoist: rope length change, negative to hoist up (finite); 0, the default, is no hoist")
+        .unit(Unit::METRE),
+    Variable::real_parameter("hoist_speed", vr::HOIST_SPEED, 0.2, "Hoist: rope speed between the blends (> 0); the hoist lasts |hoist_change| / hoist_speed between the blends' centres")
+        .unit(Unit::METRE_PER_SECOND)
+        .min(0.0),
+    Variable::real_parameter("hoist_blend", vr::HOIST_BLEND, 0.2, "Hoist: duration of each half-cosine blend of the rope speed, centred on its corner, in [0, |hoist_change| / hoist_speed]; the rope travels exactly hoist_change")
+        .unit(Unit::SECOND)
+        .min(0.0),
+    Variable::real_output("l_dot_ref", vr::L_DOT_REF, "Rope speed reference (positive paying out), for the crane's l_dot")
+        .unit(Unit::METRE_PER_SECOND),
+    Variable::real_output("l_ddot_ref", vr::L_DDOT_REF, "Rope acceleration reference: the derivative of l_dot_ref")
+        .unit(Unit::METRE_PER_SECOND_SQUARED),
 ];
 
 static INTERFACE: Interface = Interface {
@@ -83,10 +109,12 @@ static INTERFACE: Interface = Interface {
     tokens: TokenCache::new(),
 };
 
-/// The MotionProfile model: the profile and the time of the current communication point.
+/// The MotionProfile model: the travel profile, the hoist and the time of the current
+/// communication point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MotionProfile {
     profile: Profile,
+    hoist: Hoist,
     time: f64,
 }
 
@@ -101,19 +129,41 @@ fn params(values: &Values) -> ProfileParams {
     }
 }
 
+/// The hoist parameters given by `values` (checked by [`Hoist::new`]).
+fn hoist_params(values: &Values) -> HoistParams {
+    HoistParams {
+        start: values.real(vr::HOIST_START),
+        change: values.real(vr::HOIST_CHANGE),
+        speed: values.real(vr::HOIST_SPEED),
+        blend: values.real(vr::HOIST_BLEND),
+    }
+}
+
 impl Model for MotionProfile {
     const INTERFACE: &'static Interface = &INTERFACE;
 
     fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
         Ok(Self {
             profile: Profile::new(&params(values))?,
+            hoist: Hoist::new(&hoist_params(values))?,
             time: start_time,
         })
     }
 
+    /// Each value on its own: `hoist_blend` against the hoist's duration waits for
+    /// fmi2ExitInitializationMode, so the hoist can be set in any order.
+    fn check_parameter(values: &Values) -> Result<(), ModelError> {
+        Profile::new(&params(values))?;
+        hoist_params(values).validate_each()?;
+        Ok(())
+    }
+
     fn calculate(&self, values: &mut Values) {
         let [x, y] = self.profile.sample(self.time);
+        let rope = self.hoist.sample(self.time);
         let outputs = [
+            (vr::L_DOT_REF, rope.velocity),
+            (vr::L_DDOT_REF, rope.acceleration),
             (vr::X_REF, x.position),
             (vr::Y_REF, y.position),
             (vr::V_X_REF, x.velocity),
@@ -247,5 +297,30 @@ mod tests {
         out.f64(f64::NAN);
         let bytes = out.into_bytes();
         assert!(b.load(&mut StateReader::new(&bytes)).is_err());
+    }
+
+    #[test]
+    fn the_hoist_gives_the_rope_speed_and_its_blend_is_checked_at_initialization() {
+        // hoist_change = -0.6 m at 0.2 m/s from 5 s: l_dot_ref = -0.2 m/s at 6 s, and the
+        // derivative 0 there; 0 before 4.9 s. A blend longer than the hoist is accepted
+        // as it is set (hoist_change may still change) and refused at initialization.
+        let mut values = start();
+        values.set_real(vr::HOIST_CHANGE, -0.6);
+        let mut model = MotionProfile::initialize(&values, 0.0).unwrap();
+        model.do_step(&values, 0.0, 6.0).unwrap();
+        model.calculate(&mut values);
+        assert_eq!(values.real(vr::L_DOT_REF), -0.2);
+        assert_eq!(values.real(vr::L_DDOT_REF), 0.0);
+        let early = MotionProfile::initialize(&values, 0.0).unwrap();
+        early.calculate(&mut values);
+        assert_eq!(values.real(vr::L_DOT_REF), 0.0);
+        values.set_real(vr::HOIST_CHANGE, 0.01);
+        assert!(MotionProfile::check_parameter(&values).is_ok());
+        let err = MotionProfile::initialize(&values, 0.0).unwrap_err();
+        assert!(
+            err.message.starts_with("hoist_blend = 0.2 is not allowed"),
+            "{}",
+            err.message
+        );
     }
 }

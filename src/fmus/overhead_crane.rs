@@ -102,6 +102,10 @@ pub mod vr {
     pub const F_PENDULUM: ValueReference = 43;
     /// `T_rope`: rope tension.
     pub const T_ROPE: ValueReference = 44;
+    /// `mode_item`: `mode` as an Integer, for importers that cannot set Enumerations.
+    pub const MODE_ITEM: ValueReference = 45;
+    /// `solver_item`: `solver` as an Integer, for importers that cannot set Enumerations.
+    pub const SOLVER_ITEM: ValueReference = 46;
 }
 
 const fn item(name: &'static str, description: &'static str) -> EnumerationItem {
@@ -132,7 +136,7 @@ pub static SOLVER: EnumerationType = EnumerationType {
 /// What `f_max` allows: the FMI value 0 stands for the crane's "no limit".
 const F_MAX_ALLOWED: &str = "[0, inf), where 0 means no limit";
 
-static VARIABLES: [Variable; 45] = [
+static VARIABLES: [Variable; 47] = [
     Variable::enumeration_parameter("mode", vr::MODE, &DRIVE_MODE, 1, "Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)"),
     Variable::real_parameter("M_x", vr::M_X, 10_000.0, "Mass moving along x (girder), payload excluded (> 0)")
         .unit(Unit::KILOGRAM)
@@ -253,6 +257,8 @@ static VARIABLES: [Variable; 45] = [
     Variable::real_output("T_rope", vr::T_ROPE, "Rope tension: m g for a payload hanging at rest, m (g - l'') when paying out at acceleration l''")
         .unit(Unit::NEWTON)
         .depends_on(&["x_ref", "y_ref", "f_x", "f_y", "a_x", "a_y", "l_dot"]),
+    Variable::enumeration_alias("mode_item", vr::MODE_ITEM, &DRIVE_MODE, "mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it"),
+    Variable::enumeration_alias("solver_item", vr::SOLVER_ITEM, &SOLVER, "solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it"),
 ];
 
 static INTERFACE: Interface = Interface {
@@ -354,9 +360,17 @@ fn drive_inputs(values: &Values) -> DriveInputs {
 
 /// The drive mode and the integrator selected by `values`.
 fn settings(values: &Values) -> Result<(DriveMode, Solver), ModelError> {
-    let mode = DRIVE_MODE.choice("mode", &DRIVE_MODES, values.integer(vr::MODE))?;
+    let mode = DRIVE_MODE.choice_or_alias(
+        ("mode", values.integer(vr::MODE)),
+        ("mode_item", values.integer(vr::MODE_ITEM)),
+        &DRIVE_MODES,
+    )?;
     let solvers = solvers(values)?;
-    let solver = SOLVER.choice("solver", &solvers, values.integer(vr::SOLVER))?;
+    let solver = SOLVER.choice_or_alias(
+        ("solver", values.integer(vr::SOLVER)),
+        ("solver_item", values.integer(vr::SOLVER_ITEM)),
+        &solvers,
+    )?;
     Ok((mode, solver))
 }
 

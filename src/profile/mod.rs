@@ -2,8 +2,10 @@
 //! velocity profile from rest to rest, both axes starting together, in closed form so that
 //! it is exact at any instant.
 
+pub mod hoist;
 pub mod trapezoid;
 
+pub use hoist::{Hoist, HoistParams};
 pub use trapezoid::{Sample, Trapezoid};
 
 use crate::validation::{finite, positive, RangeError};

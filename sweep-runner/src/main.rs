@@ -42,6 +42,9 @@ struct Case {
     x: f64,
     #[serde(rename = "Y")]
     y: f64,
+    /// The rope length change of MotionProfile's hoist during the move (m); 0, none.
+    #[serde(default)]
+    hoist: f64,
     /// Communication step, stop time and residual window (s).
     h: f64,
     stop_time: f64,
@@ -126,7 +129,11 @@ fn run(fmus: &Fmus, case: &Case) -> Result<[Axis; 2], String> {
     let mut profile = start(
         &fmus.profile,
         "MotionProfile",
-        &[(p::X, case.x), (p::Y, case.y)],
+        &[
+            (p::X, case.x),
+            (p::Y, case.y),
+            (p::HOIST_CHANGE, case.hoist),
+        ],
         &[],
     )?;
     let mut shaper = start(
@@ -165,7 +172,7 @@ fn run(fmus: &Fmus, case: &Case) -> Result<[Axis; 2], String> {
         .map_err(|_| refused("InputShaper", "failed"))?;
     let reference_end = d_profile[0] + d_shaper[0];
     let n = (case.stop_time / case.h).round() as usize;
-    let (mut u, mut y, mut theta) = ([0.0; 2], [0.0; 2], [0.0; 2]);
+    let (mut u, mut y, mut theta, mut l_dot) = ([0.0; 2], [0.0; 2], [0.0; 2], [0.0]);
     let (mut residual, mut max_swing) = ([0.0f64; 2], [0.0f64; 2]);
     for step in 0..=n {
         // As numpy's arange(n + 1) * H in paper.record.
@@ -182,6 +189,15 @@ fn run(fmus: &Fmus, case: &Case) -> Result<[Axis; 2], String> {
         crane
             .set_real(&sink, &y)
             .map_err(|_| refused("OverheadCrane", "failed"))?;
+        if case.hoist != 0.0 {
+            // As paper.record: the profile's rope speed into the crane's l_dot.
+            profile
+                .get_real(&[p::L_DOT_REF], &mut l_dot)
+                .map_err(|_| refused("MotionProfile", "failed"))?;
+            crane
+                .set_real(&[k::L_DOT], &l_dot)
+                .map_err(|_| refused("OverheadCrane", "failed"))?;
+        }
         crane
             .get_real(&[k::THETA_X, k::THETA_Y], &mut theta)
             .map_err(|_| refused("OverheadCrane", "failed"))?;

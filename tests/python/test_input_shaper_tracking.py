@@ -120,6 +120,28 @@ def test_f_n_in_below_f_n_min_is_refused_with_a_message(master):
     assert "f_n_in = 0.05" in text and "f_n_min" in text and "[0.1, inf)" in text
 
 
+def test_f_n_in_of_zero_keeps_the_current_frequency(master):
+    # fmpy's SSP master starts every connected input at 0 before the first exchange: a
+    # step with f_n_in = 0 keeps the frequency the shaper has, bit for bit the same as
+    # giving it that frequency again (here 0.25 Hz, then 0 for three steps, then 0.3 Hz).
+    outputs = []
+    for zero in (0.0, 0.25):
+        m = master(instance_name=f"with {zero}").start({"shaper": ITEMS["ZVD"], "track_frequency": True, "f_n_in": 0.25})
+        ys = []
+        for k, f in enumerate([0.25, zero, zero, zero, 0.3] + [0.3] * 400):
+            m.set("u_x", math.sin(0.7 * k * H))
+            m.set("f_n_in", f)
+            m.slave.doStep(k * H, H)
+            ys.append(m.real("y_x"))
+        outputs.append(ys)
+    assert outputs[0] == outputs[1]
+    # A negative frequency is still refused.
+    m = master().start({"shaper": ITEMS["ZVD"], "track_frequency": True})
+    m.set("f_n_in", -0.1)
+    with pytest.raises(FMICallException):
+        m.slave.doStep(0.0, H)
+
+
 def test_f_n_in_below_f_n_min_at_initialization_is_refused(master):
     m = master().instantiate()
     m.slave.setupExperiment(startTime=0.0)

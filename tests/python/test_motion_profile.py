@@ -75,7 +75,8 @@ def test_fmpy_validation_finds_no_problem():
 def test_interface_is_the_documented_contract():
     md = read_model_description(str(fmu_path("MotionProfile")))
     variables = {v.name: v for v in md.modelVariables}
-    starts = {"X": ("8", "m"), "Y": ("4", "m"), "v_max": ("0.525", "m/s"), "a_max": ("0.105", "m/s2"), "t_start": ("0", "s")}
+    starts = {"X": ("8", "m"), "Y": ("4", "m"), "v_max": ("0.525", "m/s"), "a_max": ("0.105", "m/s2"), "t_start": ("0", "s"),
+              "hoist_start": ("5", "s"), "hoist_change": ("0", "m"), "hoist_speed": ("0.2", "m/s"), "hoist_blend": ("0.2", "s")}  # fmt: skip
     for name, (start, unit) in starts.items():
         v = variables[name]
         assert (v.causality, v.start, v.unit) == ("parameter", start, unit), name
@@ -84,7 +85,9 @@ def test_interface_is_the_documented_contract():
     assert variables["done"].type == "Boolean"
     assert variables["duration"].causality == "calculatedParameter"
     assert not [v for v in md.modelVariables if v.causality == "input"]
-    assert {u.variable.name: u.dependencies for u in md.outputs} == {n: [] for n in OUTPUTS + ["done"]}
+    rope = ["l_dot_ref", "l_ddot_ref"]
+    assert [variables[n].unit for n in rope] == ["m/s", "m/s2"]
+    assert {u.variable.name: u.dependencies for u in md.outputs} == {n: [] for n in OUTPUTS + ["done"] + rope}
     e = md.defaultExperiment
     assert (float(e.startTime), float(e.stopTime), float(e.stepSize)) == (0.0, 30.0, 0.01)
     assert md.coSimulation.canHandleVariableCommunicationStepSize
@@ -224,3 +227,29 @@ def test_state_save_and_restore_reproduce_the_continuation(master):
     assert b.real("X", "Y", "t_start") == [3.0, -6.0, 1.0]
     assert go_on(b) == first
     assert first[-1][-1], "the move ended within the run"
+
+
+def test_the_hoist_gives_the_rope_speed_exactly_and_its_blend_is_checked_at_exit(master):
+    # hoist_change = -0.6 m at 0.2 m/s from 5 s, 0.2 s blends: -0.1 m/s at the blend's
+    # centre (5 s), -0.2 m/s between the blends, 0 from 8.1 s; the rope speed summed over
+    # 1 ms steps (the midpoint rule) gives the change, -0.6 m, to 1e-7 (rounding of 1e4
+    # terms and the midpoint rule's error on the blends). Blends longer than the hoist
+    # are refused at fmi2ExitInitializationMode, naming hoist_blend and the limit.
+    m = master("MotionProfile").start({"hoist_change": -0.6})
+    h, total, seen = 0.001, 0.0, {}
+    for k in range(12000):
+        t = k * h
+        m.slave.doStep(t, h)
+        speed = m.real("l_dot_ref")
+        seen[round(t + h, 6)] = speed
+        total += speed * h
+    assert seen[5.0] == pytest.approx(-0.1, abs=1e-12)
+    assert seen[6.5] == -0.2 and seen[8.2] == 0.0
+    assert total == pytest.approx(-0.6, abs=1e-4)
+    bad = master("MotionProfile", "bad").instantiate()
+    bad.slave.setupExperiment(startTime=0.0)
+    bad.slave.enterInitializationMode()
+    bad.set("hoist_change", 0.01)
+    with pytest.raises(FMICallException):
+        bad.slave.exitInitializationMode()
+    assert any("hoist_blend = 0.2 is not allowed" in t and "|hoist_change| / hoist_speed" in t for _, _, t, _ in bad.errors())

@@ -50,7 +50,7 @@ def test_fmpy_validation_finds_no_problem():
 
 def test_interface_is_the_documented_contract(md):
     variables = {v.name: v for v in md.modelVariables}
-    expected = set(PARAMETERS) | set(INPUTS) | set(OUTPUTS) | {"mode", "solver"}
+    expected = set(PARAMETERS) | set(INPUTS) | set(OUTPUTS) | {"mode", "solver", "mode_item", "solver_item"}
     assert set(variables) == expected
     for name, (start, unit) in PARAMETERS.items():
         v = variables[name]
@@ -67,6 +67,16 @@ def test_interface_is_the_documented_contract(md):
         assert variables[name].displayUnit == "deg/s", name
     assert all(v.description for v in md.modelVariables), "every variable has a description"
     assert "0 means no limit" in variables["f_max"].description
+
+
+def test_the_enumerations_integer_aliases(md):
+    # For engines that cannot set Enumeration variables (libcosim, ecos): Integer
+    # parameters from 0 (keep the Enumeration) to the number of items.
+    variables = {v.name: v for v in md.modelVariables}
+    for alias, enumeration in [("mode_item", MODE), ("solver_item", SOLVER)]:
+        v = variables[alias]
+        assert (v.type, v.causality, v.start) == ("Integer", "parameter", "0"), alias
+        assert (int(v.min), int(v.max)) == (0, len(enumeration)), alias
 
 
 def test_enumerations_and_their_defaults(md):

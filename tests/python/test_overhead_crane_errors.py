@@ -142,3 +142,18 @@ def test_a_failing_step_is_discarded_and_the_master_rolls_back(master):
         if k >= 10:
             expected.append(fresh.real(*STATE))
     assert np.array_equal(continued, expected)
+
+
+def test_mode_item_overrides_mode_and_is_range_checked(master):
+    # mode_item = 3 (kinematic) with mode = position: the carts follow a_x exactly, so
+    # after 1 s at a_x = 0.1 m/s^2 the girder moves at 0.1 m/s (a PD loop with x_ref = 0
+    # would hold it near 0). mode_item = 4 is refused as it is set, with its range.
+    m = master("OverheadCrane").start({"mode": MODE["position"], "mode_item": MODE["kinematic"]})
+    m.set("a_x", 0.1)
+    for k in range(100):
+        m.slave.doStep(k * 0.01, 0.01)
+    assert m.real("v_x") == pytest.approx(0.1, abs=1e-12)
+    bad = master("OverheadCrane", "bad").instantiate()
+    with pytest.raises(FMICallException):
+        bad.set("mode_item", 4)
+    assert any("mode_item = 4" in t and "3 (kinematic), or 0 to use mode" in t for _, _, t, _ in bad.errors())

@@ -10,9 +10,10 @@ given to `init`).
 
 The system is the paper's scenario: an 8 m by 4 m move (v_max 0.525 m/s, a_max 0.105 m/s^2),
 a ZV shaper designed for f_n = 0.3153 Hz (l = 2.5 m), the crane (Table 1) in position mode,
-communication step 0.01 s, 95 s. The shaper design is the FMU's start value, not a binding:
-libcosim and ecos cannot set FMI 2.0 Enumeration variables (see fmu-build/src/ssp.rs), so
-the unshaped and EI variants are run in fmpy only, through its parameter set.
+communication step 0.01 s, 95 s. The shaper design and the drive mode are bound through the
+FMUs' Integer aliases `shaper_item` and `mode_item` (libcosim and ecos cannot set FMI 2.0
+Enumeration variables, see fmu-build/src/ssp.rs); the unshaped and EI variants are run in
+fmpy, through its parameter set.
 """
 
 import math
@@ -95,7 +96,9 @@ def parameter_set_name(ssd):
 # The file
 
 
-def test_ssd_validates_against_the_ssp_1_0_schema(ssd_bytes, tmp_path):
+def assert_valid_ssd(ssd_bytes, tmp_path):
+    """The SSD against the SSP 1.0 schemas, each inline ParameterSet (one per component)
+    against SSV 1.0, and pyssp-standard's compliance check."""
     import pyssp_standard
     from pyssp_standard.ssd import SSD
 
@@ -117,6 +120,10 @@ def test_ssd_validates_against_the_ssp_1_0_schema(ssd_bytes, tmp_path):
     with SSD(path) as file:
         assert file.version == "1.0"
         file.__check_compliance__()
+
+
+def test_ssd_validates_against_the_ssp_1_0_schema(ssd_bytes, tmp_path):
+    assert_valid_ssd(ssd_bytes, tmp_path)
 
 
 def test_system_has_the_openmodelica_solver_annotation_and_typed_components(ssd, ssp):
@@ -204,9 +211,11 @@ def test_the_papers_parameters_are_bound(ssd):
     assert values[("Shaper", "f_n")] == ("Real", "0.3153")
     assert values[("Crane", "l")] == ("Real", "2.5")
     assert values[("Crane", "m")] == ("Real", "7000")
-    # Enumerations are not bound (libcosim and ecos cannot set them); the system says so.
+    # Enumerations are bound through their Integer aliases (libcosim and ecos cannot set
+    # Enumeration variables): ZV and position mode.
     assert ("Shaper", "shaper") not in values and ("Crane", "mode") not in values
-    assert "Shaper.shaper = ZV" in ssd.find("ssd:System", NS).get("description")
+    assert values[("Shaper", "shaper_item")] == ("Integer", str(ZV))
+    assert values[("Crane", "mode_item")] == ("Integer", "1")
 
 
 # ---------------------------------------------------------------------------------------
@@ -250,7 +259,8 @@ def fmpy_run(ssp, ssd, shaper=None):
     for (component, name), (kind, value) in bound(ssd).items():
         parameters.parameters.append(Parameter(name=f"{component}.{name}", type=kind, value=value))
     if shaper is not None:
-        parameters.parameters.append(Parameter(name="Shaper.shaper", type="Integer", value=str(shaper)))
+        parameters.parameters = [p for p in parameters.parameters if p.name != "Shaper.shaper_item"]
+        parameters.parameters.append(Parameter(name="Shaper.shaper_item", type="Integer", value=str(shaper)))
     h = step_size(ssd)
     r = simulate_ssp(str(ssp), stop_time=stop_time(ssd), step_size=h, parameter_set=parameters)
     # fmpy records the values after the step from `time` to `time + h` in the row of `time`.

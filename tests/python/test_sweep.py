@@ -199,3 +199,29 @@ def test_the_native_runner_gives_the_fmpy_masters_rows(tmp_path):
 def test_an_unknown_runner_is_refused(tmp_path):
     with pytest.raises(sweep.SweepError, match="unknown runner 'c'"):
         sweep.sweep(definition(tmp_path), tmp_path / "out", runner="c")
+
+
+def test_the_hoist_axis_drives_the_rope_in_both_runners(tmp_path):
+    """The hoist axis: MotionProfile's hoist drives the crane's l_dot. Both runners give the
+    same rows bit for bit, a hoist that would pull the rope past l_min = 0.5 m is a row with
+    the crane's message, and a hoist changes the residual of a fixed shaper designed for
+    the starting rope (the rope leaves the design frequency during the move)."""
+    grid = definition(tmp_path, 'name = "hoist"\n[axes]\nl = [1.0, 2.5]\nshaper = ["ZVD"]\nhoist = [0.0, -0.6]\n')
+    native, fmpy = tmp_path / "native", tmp_path / "fmpy"
+    sweep.sweep(grid, native, workers=2, batch=4, progress=False, runner="native")
+    sweep.sweep(grid, fmpy, workers=2, batch=4, progress=False, runner="fmpy")
+    a, b = rows_by_case(native), rows_by_case(fmpy)
+    assert a.keys() == b.keys() and len(a) == 8
+    for key in a:
+        for column, value in a[key].items():
+            other = b[key][column]
+            same = (value == other) or (isinstance(value, float) and np.isnan(value) and np.isnan(other))
+            assert same, (key, column, value, other)
+    rows = list(a.values())
+    (failed,) = {r["error"] for r in rows if r["error"]}
+    assert "OverheadCrane.fmu stopped" in failed and "l_min" in failed
+    assert all(r["l"] == 1.0 and r["hoist"] == -0.6 for r in rows if r["error"])
+    still = {r["axis"]: r["residual_deg"] for r in rows if r["l"] == 2.5 and r["hoist"] == 0.0}
+    hoisted = {r["axis"]: r["residual_deg"] for r in rows if r["l"] == 2.5 and r["hoist"] == -0.6}
+    for axis in ("x", "y"):
+        assert abs(hoisted[axis] - still[axis]) > 0.1 * still[axis], axis
