@@ -91,6 +91,9 @@ pub const CRANE_HOISTING_SYSTEM: System = System {
                     ("hoist_change", Real(-0.6)),
                     ("hoist_speed", Real(0.2)),
                     ("hoist_blend", Real(0.2)),
+                    // The cruise correction (Shaper.shortfall -> extension), off: the
+                    // system is the study's case.
+                    ("extend_cruise", Boolean(false)),
                 ],
             ],
         },
@@ -118,8 +121,9 @@ pub const CRANE_HOISTING_SYSTEM: System = System {
     parameter_set: "hoisting",
 };
 
-/// The hoisting loop: profile -> shaper -> crane, the rope speed into the crane, and the
-/// crane's pendulum frequency back into the shaper.
+/// The hoisting loop: profile -> shaper -> crane, the rope speed into the crane, the
+/// crane's pendulum frequency back into the shaper, and the shaper's shortfall back into
+/// the profile's cruise (used with Profile.extend_cruise = true).
 const HOISTING_CONNECTIONS: &[Connection] = &[
     (("Profile", "a_x_ref"), ("Shaper", "u_x")),
     (("Profile", "a_y_ref"), ("Shaper", "u_y")),
@@ -127,4 +131,6 @@ const HOISTING_CONNECTIONS: &[Connection] = &[
     (("Shaper", "y_y"), ("Crane", "a_y")),
     (("Profile", "l_dot_ref"), ("Crane", "l_dot")),
     (("Crane", "f_pendulum"), ("Shaper", "f_n_in")),
+    (("Shaper", "shortfall_x"), ("Profile", "extension_x")),
+    (("Shaper", "shortfall_y"), ("Profile", "extension_y")),
 ];

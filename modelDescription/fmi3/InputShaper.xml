@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{b5233923-2bf6-855d-1dc6-bb228ce8d6fd}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{3c899acd-9d77-916a-a0d2-6a10a6c3b2a7}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -33,7 +33,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="20" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="18" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="20" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="shaper" valueReference="0" description="Shaper design" causality="parameter" variability="fixed" initial="exact" declaredType="ShaperDesign" start="2"/>
     <Float64 name="f_n" valueReference="1" description="Design frequency of the mode to cancel (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.3153"/>
     <Float64 name="zeta" valueReference="2" description="Design damping ratio of the mode, in [0, 1) (curve-fitted EI designs: [0, 0.3] or [0, 0.2])" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
@@ -52,15 +52,21 @@
     <Float64 name="f_n_in" valueReference="15" description="Frequency to track (with track_frequency), &gt;= f_n_min; over each step the shaper&apos;s frequency moves linearly to it. 0 stands for no value yet (some masters start connected inputs at 0): the shaper keeps its current frequency" causality="input" variability="continuous" declaredType="Hz" start="0.3153"/>
     <Float64 name="duration_max" valueReference="16" description="Longest delay the shaper may need (&gt; 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused; it bounds the input history kept to duration_max / step pieces per axis" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="60"/>
     <Int32 name="shaper_item" valueReference="17" description="shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 10 (ThreeHumpEI) overrides it" causality="parameter" variability="fixed" initial="exact" min="0" max="10" start="0"/>
+    <Float64 name="shortfall_x" valueReference="18" description="With track_frequency and jacobian_form on an acceleration: the travel the x axis has lost so far because the delays changed while it moved (m; the carts end this much short). Connect to MotionProfile&apos;s extension_x to end on target. 0 otherwise" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="shortfall_y" valueReference="19" description="As shortfall_x, for the y axis" causality="output" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="6" dependencies="4"/>
     <Output valueReference="7" dependencies="5"/>
+    <Output valueReference="18" dependencies=""/>
+    <Output valueReference="19" dependencies=""/>
     <InitialUnknown valueReference="6"/>
     <InitialUnknown valueReference="7"/>
     <InitialUnknown valueReference="8"/>
     <InitialUnknown valueReference="9"/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{30ff3d60-0a72-4b44-1e1a-d55f0137fbd1}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{7b07fddb-b431-5e11-9fd9-403a3c461683}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="MotionProfile" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -29,7 +29,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="30" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="19" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="22" description="Simulation time" causality="independent" variability="continuous"/>
     <Float64 name="X" valueReference="0" description="Target displacement of the x axis (girder) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="8"/>
     <Float64 name="Y" valueReference="1" description="Target displacement of the y axis (trolley) from its start position; negative moves backwards, 0 not at all" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="4"/>
     <Float64 name="v_max" valueReference="2" description="Cruise velocity of both axes (&gt; 0); a move too short to reach it is triangular" causality="parameter" variability="fixed" initial="exact" declaredType="m/s" min="0" start="0.525"/>
@@ -49,6 +49,9 @@
     <Float64 name="hoist_blend" valueReference="16" description="Hoist: duration of each half-cosine blend of the rope speed, centred on its corner, in [0, |hoist_change| / hoist_speed]; the rope travels exactly hoist_change" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.2"/>
     <Float64 name="l_dot_ref" valueReference="17" description="Rope speed reference (positive paying out), for the crane&apos;s l_dot" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
     <Float64 name="l_ddot_ref" valueReference="18" description="Rope acceleration reference: the derivative of l_dot_ref" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Boolean name="extend_cruise" valueReference="19" description="Let the inputs extension_x and extension_y lengthen each axis&apos;s cruise while it has not begun braking (false: they are ignored and the move is the closed-form trapezoid)" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="extension_x" valueReference="20" description="With extend_cruise: extra travel of the x axis along its move (m; negative shortens the cruise), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper&apos;s shortfall_x" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="extension_y" valueReference="21" description="As extension_x, for the y axis" causality="input" variability="continuous" declaredType="m" start="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5" dependencies=""/>

@@ -53,6 +53,10 @@ pub mod vr {
     pub const DURATION_MAX: ValueReference = 16;
     /// `shaper_item`: `shaper` as an Integer, for importers that cannot set Enumerations.
     pub const SHAPER_ITEM: ValueReference = 17;
+    /// `shortfall_x`: travel lost to the changing delays so far, x axis.
+    pub const SHORTFALL_X: ValueReference = 18;
+    /// `shortfall_y`: travel lost to the changing delays so far, y axis.
+    pub const SHORTFALL_Y: ValueReference = 19;
 }
 
 /// Design frequency of the paper's crane: sqrt(9.81 / 2.5) / (2 pi) Hz.
@@ -63,7 +67,7 @@ const V_TOL_START: f64 = 0.05;
 const F_N_MIN_START: f64 = 0.05;
 /// The longest delay by default: above the longest default design (ThreeHumpEI tracked
 /// down to `f_n_min` = 0.05 Hz, 40 s), and at a 1 ms step at most 60 000 input pieces
-/// (1.4 MB) per axis.
+/// (1.9 MB) per axis.
 const DURATION_MAX_START: f64 = 60.0;
 /// The level at which `I_5` measures the insensitivity.
 const INSENSITIVITY_LEVEL: f64 = 0.05;
@@ -92,7 +96,7 @@ pub static SHAPER_DESIGN: EnumerationType = EnumerationType {
     items: &SHAPER_ITEMS,
 };
 
-static VARIABLES: [Variable; 18] = [
+static VARIABLES: [Variable; 20] = [
     Variable::enumeration_parameter("shaper", vr::SHAPER, &SHAPER_DESIGN, 2, "Shaper design"),
     Variable::real_parameter("f_n", vr::F_N, F_N_START, "Design frequency of the mode to cancel (> 0)")
         .unit(Unit::HERTZ),
@@ -161,6 +165,16 @@ static VARIABLES: [Variable; 18] = [
         &SHAPER_DESIGN,
         "shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 10 (ThreeHumpEI) overrides it",
     ),
+    Variable::real_output(
+        "shortfall_x",
+        vr::SHORTFALL_X,
+        "With track_frequency and jacobian_form on an acceleration: the travel the x axis has lost so far because the delays changed while it moved (m; the carts end this much short). Connect to MotionProfile's extension_x to end on target. 0 otherwise",
+    ),
+    Variable::real_output(
+        "shortfall_y",
+        vr::SHORTFALL_Y,
+        "As shortfall_x, for the y axis",
+    ),
 ];
 
 static INTERFACE: Interface = Interface {
@@ -196,6 +210,9 @@ enum Filter {
         shaper: TrackingShaper,
         x: InputHistory,
         y: InputHistory,
+        /// The travel lost to the changing delays so far, per axis
+        /// ([`TrackingShaper::shortfall_rates`] integrated over the steps).
+        shortfall: [f64; 2],
     },
 }
 
@@ -231,6 +248,7 @@ impl Filter {
             shaper,
             x: InputHistory::new(u_x),
             y: InputHistory::new(u_y),
+            shortfall: [0.0; 2],
         })
     }
 
@@ -238,7 +256,7 @@ impl Filter {
     fn outputs(&self, t: f64, current: [f64; 2]) -> [f64; 2] {
         match self {
             Filter::Fixed { x, y } => [x.output(t, current[0]), y.output(t, current[1])],
-            Filter::Tracking { shaper, x, y } => shaper.outputs([x, y], current),
+            Filter::Tracking { shaper, x, y, .. } => shaper.outputs([x, y], current),
         }
     }
 
@@ -251,7 +269,12 @@ impl Filter {
                 x.record(t, u_x, s_x);
                 y.record(t, u_y, s_y);
             }
-            Filter::Tracking { shaper, x, y } => {
+            Filter::Tracking {
+                shaper,
+                x,
+                y,
+                shortfall,
+            } => {
                 // 0 is no frequency yet (masters such as fmpy's SSP master start every
                 // connected input at 0 before the first exchange): keep the current one.
                 let frequency = match values.real(vr::F_N_IN) {
@@ -262,9 +285,22 @@ impl Filter {
                 let horizon = shaper.horizon();
                 x.record(t, u_x, s_x, horizon);
                 y.record(t, u_y, s_y, horizon);
+                // The rate at the end of the step, times the step (its own error is
+                // O(h) of the shortfall: 0.1 % at 2 ms over a 3 s hoist).
+                for (lost, rate) in shortfall.iter_mut().zip(shaper.shortfall_rates([x, y])) {
+                    *lost += rate * h;
+                }
             }
         }
         Ok(())
+    }
+
+    /// The travel lost to the changing delays so far, per axis (zero for fixed delays).
+    fn shortfall(&self) -> [f64; 2] {
+        match self {
+            Filter::Fixed { .. } => [0.0; 2],
+            Filter::Tracking { shortfall, .. } => *shortfall,
+        }
     }
 
     fn histories(&self) -> [&InputHistory; 2] {
@@ -368,6 +404,9 @@ impl Model for InputShaper {
         let [y_x, y_y] = self.filter.outputs(self.time, current);
         values.set_real(vr::Y_X, y_x);
         values.set_real(vr::Y_Y, y_y);
+        let [lost_x, lost_y] = self.filter.shortfall();
+        values.set_real(vr::SHORTFALL_X, lost_x);
+        values.set_real(vr::SHORTFALL_Y, lost_y);
         values.set_integer(vr::N_IMPULSES, self.summary.n_impulses);
         values.set_real(vr::DURATION, self.summary.duration);
         values.set_real(vr::V_DESIGN, self.summary.v_design);
@@ -386,11 +425,15 @@ impl Model for InputShaper {
             out.f64(history.rest());
             let flat: Vec<f64> = history
                 .pieces()
-                .flat_map(|p| [p.start, p.value, p.slope])
+                .flat_map(|p| [p.start, p.value, p.slope, p.area])
                 .collect();
             out.f64s(&flat);
         }
-        if let Filter::Tracking { shaper, .. } = &self.filter {
+        if let Filter::Tracking {
+            shaper, shortfall, ..
+        } = &self.filter
+        {
+            out.f64s(shortfall);
             let (head, segments) = shaper.clock().parts();
             out.f64s(&head);
             let flat: Vec<f64> = segments
@@ -405,22 +448,34 @@ impl Model for InputShaper {
         for history in self.filter.histories_mut() {
             let rest = input.f64()?;
             let flat = input.f64s()?;
-            if flat.len() % 3 != 0 || !rest.is_finite() || flat.iter().any(|v| !v.is_finite()) {
+            if flat.len() % 4 != 0 || !rest.is_finite() || flat.iter().any(|v| !v.is_finite()) {
                 return Err(SnapshotError::Invalid("malformed input history".into()));
             }
-            let pieces = flat.chunks_exact(3).map(|c| Piece {
+            let pieces = flat.chunks_exact(4).map(|c| Piece {
                 start: c[0],
                 value: c[1],
                 slope: c[2],
+                area: c[3],
             });
             history.restore(rest, pieces);
         }
-        if let Filter::Tracking { shaper, .. } = &mut self.filter {
+        if let Filter::Tracking {
+            shaper, shortfall, ..
+        } = &mut self.filter
+        {
+            let lost: [f64; 2] = input
+                .f64s()?
+                .try_into()
+                .map_err(|_| SnapshotError::Invalid("malformed shortfall".into()))?;
+            if lost.iter().any(|v| !v.is_finite()) {
+                return Err(SnapshotError::Invalid("shortfall not finite".into()));
+            }
             let clock = read_clock(input)?;
             if !instant::same(clock.now(), self.time) {
                 return Err(SnapshotError::Invalid("phase clock out of step".into()));
             }
             shaper.set_clock(clock);
+            *shortfall = lost;
         }
         Ok(())
     }

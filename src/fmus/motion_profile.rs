@@ -49,9 +49,15 @@ pub mod vr {
     pub const L_DOT_REF: ValueReference = 17;
     /// `l_ddot_ref`: rope acceleration reference.
     pub const L_DDOT_REF: ValueReference = 18;
+    /// `extend_cruise`: whether `extension_x`, `extension_y` lengthen the cruise.
+    pub const EXTEND_CRUISE: ValueReference = 19;
+    /// `extension_x`: extra travel of the x axis (input).
+    pub const EXTENSION_X: ValueReference = 20;
+    /// `extension_y`: extra travel of the y axis (input).
+    pub const EXTENSION_Y: ValueReference = 21;
 }
 
-static VARIABLES: [Variable; 19] = [
+static VARIABLES: [Variable; 22] = [
     Variable::real_parameter("X", vr::X, 8.0, "Target displacement of the x axis (girder) from its start position; negative moves backwards, 0 not at all")
         .unit(Unit::METRE),
     Variable::real_parameter("Y", vr::Y, 4.0, "Target displacement of the y axis (trolley) from its start position; negative moves backwards, 0 not at all")
@@ -93,6 +99,11 @@ static VARIABLES: [Variable; 19] = [
         .unit(Unit::METRE_PER_SECOND),
     Variable::real_output("l_ddot_ref", vr::L_DDOT_REF, "Rope acceleration reference: the derivative of l_dot_ref")
         .unit(Unit::METRE_PER_SECOND_SQUARED),
+    Variable::boolean_parameter("extend_cruise", vr::EXTEND_CRUISE, false, "Let the inputs extension_x and extension_y lengthen each axis's cruise while it has not begun braking (false: they are ignored and the move is the closed-form trapezoid)"),
+    Variable::real_input("extension_x", vr::EXTENSION_X, 0.0, "With extend_cruise: extra travel of the x axis along its move (m; negative shortens the cruise), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper's shortfall_x")
+        .unit(Unit::METRE),
+    Variable::real_input("extension_y", vr::EXTENSION_Y, 0.0, "As extension_x, for the y axis")
+        .unit(Unit::METRE),
 ];
 
 static INTERFACE: Interface = Interface {
@@ -178,13 +189,18 @@ impl Model for MotionProfile {
         values.set_boolean(vr::DONE, self.profile.is_done(self.time));
     }
 
-    fn do_step(&mut self, _values: &Values, t: f64, h: f64) -> Result<(), ModelError> {
+    fn do_step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError> {
+        if values.boolean(vr::EXTEND_CRUISE) {
+            let extension = [values.real(vr::EXTENSION_X), values.real(vr::EXTENSION_Y)];
+            self.profile.extend(t, t + h, extension);
+        }
         self.time = t + h;
         Ok(())
     }
 
     fn save(&self, out: &mut StateWriter) {
         out.f64(self.time);
+        out.f64s(&self.profile.extension_state());
     }
 
     fn load(&mut self, input: &mut StateReader<'_>) -> Result<(), SnapshotError> {
@@ -192,6 +208,11 @@ impl Model for MotionProfile {
         if !time.is_finite() {
             return Err(SnapshotError::Invalid(format!("time {time} is not finite")));
         }
+        let malformed = || SnapshotError::Invalid("malformed cruise extension".into());
+        let state: [f64; 4] = input.f64s()?.try_into().map_err(|_| malformed())?;
+        self.profile
+            .restore_extension(state)
+            .ok_or_else(malformed)?;
         self.time = time;
         Ok(())
     }

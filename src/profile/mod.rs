@@ -53,12 +53,17 @@ impl ProfileParams {
     }
 }
 
-/// A two-axis move: one [`Trapezoid`] per axis, both starting at `t_start`.
+/// A two-axis move: one [`Trapezoid`] per axis, both starting at `t_start`, each
+/// cruise lengthened by [`Profile::extend`] until that axis brakes.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Profile {
     x: Trapezoid,
     y: Trapezoid,
     t_start: f64,
+    /// The moves as defined, before any extension.
+    nominal: [Trapezoid; 2],
+    /// Whether each axis has begun braking (its extension is then fixed).
+    braking: [bool; 2],
 }
 
 impl Profile {
@@ -66,10 +71,13 @@ impl Profile {
     pub fn new(params: &ProfileParams) -> Result<Self, RangeError> {
         params.validate()?;
         let axis = |distance| Trapezoid::new(distance, params.v_max, params.a_max);
+        let (x, y) = (axis(params.x), axis(params.y));
         Ok(Self {
-            x: axis(params.x),
-            y: axis(params.y),
+            x,
+            y,
             t_start: params.t_start,
+            nominal: [x, y],
+            braking: [false; 2],
         })
     }
 
@@ -92,6 +100,58 @@ impl Profile {
     /// Time from `t_start` until both axes are at rest at their targets \[s\].
     pub fn duration(&self) -> f64 {
         self.x.duration().max(self.y.duration())
+    }
+
+    /// Over the step from `t` to `t_end`, lengthen the cruise of each axis that has not
+    /// begun braking by `extension` (m, signed like its move; negative shortens it), at
+    /// its peak velocity, so that it travels that much further with the same ramps. An
+    /// axis whose braking start, so extended, is reached by `t_end` brakes with that
+    /// extension, fixed from then on; the braking never starts before `t` (an extension
+    /// that shrinks does not move it into the past). Causal: only the inputs up to `t`
+    /// are used.
+    pub fn extend(&mut self, t: f64, t_end: f64, extension: [f64; 2]) {
+        let (now, end) = (t - self.t_start, t_end - self.t_start);
+        for (k, axis) in [&mut self.x, &mut self.y].into_iter().enumerate() {
+            if self.braking[k] {
+                continue;
+            }
+            let nominal = self.nominal[k];
+            let peak = nominal.peak_velocity();
+            if peak == 0.0 || !extension[k].is_finite() {
+                continue;
+            }
+            let mut cruise = nominal.cruise_time() + nominal.direction() * extension[k] / peak;
+            if nominal.ramp_time() + cruise < now {
+                cruise = now - nominal.ramp_time();
+            }
+            *axis = nominal.with_cruise(cruise);
+            self.braking[k] = end >= axis.braking_start();
+        }
+    }
+
+    /// The state [`extend`](Self::extend) changes: per axis its cruise and whether it
+    /// brakes, for saving.
+    pub fn extension_state(&self) -> [f64; 4] {
+        [
+            self.x.cruise_time(),
+            self.y.cruise_time(),
+            f64::from(u8::from(self.braking[0])),
+            f64::from(u8::from(self.braking[1])),
+        ]
+    }
+
+    /// Restore [`extension_state`](Self::extension_state); `None` if it is not one.
+    pub fn restore_extension(&mut self, state: [f64; 4]) -> Option<()> {
+        let [cruise_x, cruise_y, braking_x, braking_y] = state;
+        let flag = |v: f64| (v == 0.0 || v == 1.0).then_some(v == 1.0);
+        let ok = |c: f64| c.is_finite() && c >= 0.0;
+        if !(ok(cruise_x) && ok(cruise_y)) {
+            return None;
+        }
+        self.braking = [flag(braking_x)?, flag(braking_y)?];
+        self.x = self.nominal[0].with_cruise(cruise_x);
+        self.y = self.nominal[1].with_cruise(cruise_y);
+        Some(())
     }
 
     /// Whether both axes have finished at time `t`.
@@ -130,6 +190,31 @@ mod tests {
             0.105,
             "and accelerating from it"
         );
+    }
+
+    #[test]
+    fn an_extension_lengthens_the_cruise_until_the_axis_brakes() {
+        // The paper's move, x brakes at 15.238 s. An extension of 0.1 m (0.19 s more
+        // cruise at 0.525 m/s: braking from 15.429 s) given until 15.5 s ends x at 8.1 m;
+        // the 5 m given after its braking began is ignored. y (braking at 7.619 s) takes -0.2 m given from 2 s: it ends at
+        // 3.8 m. Every step is 0.01 s.
+        let mut p = Profile::new(&ProfileParams::default()).unwrap();
+        let mut t = 0.0;
+        for k in 0..3000 {
+            let e_x = if t < 15.5 { 0.1 } else { 5.0 };
+            let e_y = if t < 2.0 { 0.0 } else { -0.2 };
+            p.extend(t, t + 0.01, [e_x, e_y]);
+            t = f64::from(k + 1) * 0.01;
+        }
+        let [x, y] = p.sample(t);
+        assert!((x.position - 8.1).abs() < 1e-12, "{}", x.position);
+        assert!((y.position - 3.8).abs() < 1e-12, "{}", y.position);
+        assert!((p.duration() - (20.238_095 + 0.1 / 0.525)).abs() < 1e-6);
+        // Saved and restored, the extended move is the same.
+        let mut q = Profile::new(&ProfileParams::default()).unwrap();
+        q.restore_extension(p.extension_state()).unwrap();
+        assert_eq!(q, p);
+        assert!(q.restore_extension([1.0, -1.0, 0.0, 0.0]).is_none());
     }
 
     #[test]

@@ -70,6 +70,30 @@ impl Trapezoid {
         self.cruise
     }
 
+    /// The same move with a cruise of `cruise` seconds (>= 0) at the same peak velocity:
+    /// a longer or shorter distance with the same ramps.
+    pub fn with_cruise(&self, cruise: f64) -> Self {
+        let cruise = cruise.max(0.0);
+        if cruise == self.cruise {
+            return *self; // the very same move, bit for bit
+        }
+        Self {
+            cruise,
+            length: self.peak * (self.ramp + cruise),
+            ..*self
+        }
+    }
+
+    /// Time from the start at which the braking begins \[s\].
+    pub fn braking_start(&self) -> f64 {
+        self.ramp + self.cruise
+    }
+
+    /// +1 for a forward move (or none), -1 for a backward one.
+    pub fn direction(&self) -> f64 {
+        self.sign
+    }
+
     /// The largest speed reached: `v_max`, or sqrt(a_max |distance|) when triangular \[m/s\].
     pub fn peak_velocity(&self) -> f64 {
         self.peak

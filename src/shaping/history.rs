@@ -17,9 +17,17 @@ pub struct Piece {
     pub value: f64,
     /// Time derivative over the piece.
     pub slope: f64,
+    /// The integral of the input from the first piece's start to this piece's start.
+    pub area: f64,
 }
 
 impl Piece {
+    /// The integral of the input from `start` to `s` on this piece.
+    fn integral_to(&self, s: f64) -> f64 {
+        let d = s - self.start;
+        self.value * d + 0.5 * self.slope * d * d
+    }
+
     fn at(&self, s: f64) -> f64 {
         if self.slope == 0.0 {
             self.value
@@ -87,14 +95,19 @@ impl InputHistory {
     /// From time `t` on (until the next call) the input is `value + slope (s - t)`.
     /// Pieces that no delay up to `horizon` can reach from `t` on are dropped.
     pub fn record(&mut self, t: f64, value: f64, slope: f64, horizon: f64) {
-        let piece = Piece {
+        let piece = |area| Piece {
             start: t,
             value,
             slope,
+            area,
         };
         match self.pieces.back_mut() {
-            Some(last) if t <= last.start + instant_tolerance(t) => *last = piece,
-            _ => self.pieces.push_back(piece),
+            Some(last) if t <= last.start + instant_tolerance(t) => *last = piece(last.area),
+            Some(last) => {
+                let area = last.area + last.integral_to(t);
+                self.pieces.push_back(piece(area));
+            }
+            None => self.pieces.push_back(piece(0.0)),
         }
         self.dropped += drop_unreachable(&mut self.pieces, |p| p.start, t, horizon) as u64;
     }
@@ -124,6 +137,22 @@ impl InputHistory {
         }
         *cursor = self.dropped + after as u64;
         self.value_before(after, s)
+    }
+
+    /// The integral of the input from the first piece's start to `s` (negative before it:
+    /// the rest value times the time to the first piece), searched from `cursor` like
+    /// [`at_from`](Self::at_from).
+    pub fn integral_from(&self, s: f64, cursor: &mut u64) -> f64 {
+        self.at_from(s, cursor);
+        let after = (*cursor - self.dropped) as usize;
+        match (after, self.pieces.front()) {
+            (_, None) => 0.0,
+            (0, Some(first)) => self.rest * (s - first.start),
+            (k, _) => {
+                let piece = &self.pieces[k - 1];
+                piece.area + piece.integral_to(s)
+            }
+        }
     }
 
     /// The input at `s` when `after` pieces start at or before it.
@@ -164,6 +193,19 @@ impl SearchHints {
             }
             None => history.at(s),
         }
+    }
+
+    /// The integral of `history` up to `s` for query stream `stream`
+    /// ([`InputHistory::integral_from`]; a stream without a hint searches from the
+    /// first piece).
+    pub fn integral_at(&self, stream: usize, history: &InputHistory, s: f64) -> f64 {
+        let hint = self.0.get(stream);
+        let mut cursor = hint.map_or(0, Cell::get);
+        let value = history.integral_from(s, &mut cursor);
+        if let Some(hint) = hint {
+            hint.set(cursor);
+        }
+        value
     }
 }
 
@@ -238,6 +280,27 @@ mod tests {
         let mut cursor = 1_000_000;
         assert_eq!(history.at_from(19.0, &mut cursor), history.at(19.0));
         assert_eq!(history.at_from(-1.0, &mut cursor), 1.0);
+    }
+
+    #[test]
+    fn the_integral_is_exact_on_the_pieces_and_survives_dropping() {
+        // From t = 1: 5 held until 3, then 1 + 0.5 (s - 3): the integral to 3 is 10, to 5
+        // is 10 + 2 + 1 = 13; before the first piece the rest value 2 counts backwards.
+        // After many more pieces dropped at a short horizon the areas stay absolute.
+        let mut history = InputHistory::new(2.0);
+        history.record(1.0, 5.0, 0.0, 100.0);
+        history.record(3.0, 1.0, 0.5, 100.0);
+        let mut cursor = 0;
+        assert_eq!(history.integral_from(3.0, &mut cursor), 10.0);
+        assert_eq!(history.integral_from(5.0, &mut cursor), 13.0);
+        assert_eq!(history.integral_from(0.5, &mut cursor), -1.0);
+        let mut history = InputHistory::new(0.0);
+        for k in 0..1000 {
+            history.record(f64::from(k) * 0.01, 1.0, 0.0, 0.5);
+        }
+        // A unit input from 0: the integral to 9.995 is 9.995 (to rounding of 1000 sums).
+        assert!((history.integral_from(9.995, &mut cursor) - 9.995).abs() < 1e-12);
+        assert!(history.len() < 60);
     }
 
     #[test]

@@ -176,6 +176,37 @@ impl TrackingShaper {
         }
         y
     }
+
+    /// How fast the changing delays lose the second integral of each signal, now: in the
+    /// Jacobian form on an acceleration, the travel the carts will end short by grows at
+    /// `-sum_k A_k U(t - tau_k) tau_k'`, with `U` the integral of the input (the velocity)
+    /// and `tau_k' = 1 - f(t) / f(t - tau_k)`. (The shaped velocity is
+    /// `sum_k A_k U(t - tau_k)`; integrating it over t instead of over `t - tau_k` gives
+    /// the travel, and the two differ by exactly this rate's integral.) Zero in the plain
+    /// form, which keeps no integral.
+    pub fn shortfall_rates<const N: usize>(&self, histories: [&InputHistory; N]) -> [f64; N] {
+        let mut rates = [0.0; N];
+        if self.form == Form::Plain {
+            return rates;
+        }
+        let frequency_now = self.clock.frequency();
+        for (k, (&a, &phase)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
+            if phase == 0.0 {
+                continue;
+            }
+            let lagged = self.clock.lagged(phase);
+            let tau_rate = 1.0 - frequency_now / lagged.frequency;
+            for (j, (rate, history)) in rates.iter_mut().zip(histories).enumerate() {
+                let stream = if j < HINTED_SIGNALS {
+                    k * HINTED_SIGNALS + j
+                } else {
+                    usize::MAX
+                };
+                *rate -= a * tau_rate * self.hints.integral_at(stream, history, lagged.time);
+            }
+        }
+        rates
+    }
 }
 
 fn check_frequency(value: f64, min: f64) -> Result<(), TrackingError> {
@@ -244,6 +275,55 @@ mod tests {
             shaper.advance(h, frequency(t + h)).unwrap();
         }
         out
+    }
+
+    #[test]
+    fn the_shortfall_is_the_travel_lost_to_the_changing_delays() {
+        // The pulse (0.1 m/s^2 from 4 s to 7.5 s: 0.3 m/s after it) shaped by ZVD in the
+        // Jacobian form while the frequency rises from 0.3 Hz to 0.36 Hz over 12 .. 15 s,
+        // when every delayed impulse already sees the settled velocity. The delays
+        // p_k / f shrink by p_k (1/0.3 - 1/0.36) with p = (0, 1/2, 1) cycles and A = (1/4,
+        // 1/2, 1/4): the travel lost is 0.3 * 0.5 * (1/0.3 - 1/0.36) = 0.08333 m. The
+        // integrated shortfall rate agrees with that closed form and with the difference
+        // of the input's and the output's double integrals (trapezoid rule at 1 ms on
+        // continuous signals), to 1e-6 m, less the lag of a move still under way:
+        // v sum_k A_k tau_k = 0.3 * 0.5 / 0.36 (the lag a move that stops makes up).
+        let frequency = |t: f64| 0.3 + 0.06 * ((t - 12.0) / 3.0).clamp(0.0, 1.0);
+        let mut shaper = tracking(Form::Jacobian, 0.3);
+        let mut history = InputHistory::new(0.0);
+        let h = 1e-3;
+        let (mut lost, mut v, mut x, mut v_y, mut x_y) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        let (mut u_prev, mut y_prev) = (0.0, 0.0);
+        for k in 0..30_000 {
+            let t = f64::from(k) * h;
+            let (u, slope) = pulse(t);
+            let y = shaper.output(&history, u);
+            if k > 0 {
+                let (dv, dv_y) = (0.5 * h * (u + u_prev), 0.5 * h * (y + y_prev));
+                x += h * (v + 0.5 * dv);
+                x_y += h * (v_y + 0.5 * dv_y);
+                v += dv;
+                v_y += dv_y;
+            }
+            (u_prev, y_prev) = (u, y);
+            history.record(t, u, slope, shaper.horizon());
+            shaper.advance(h, frequency(t + h)).unwrap();
+            lost += shaper.shortfall_rates([&history])[0] * h;
+        }
+        let closed_form = 0.3 * 0.5 * (1.0 / 0.3 - 1.0 / 0.36);
+        assert!((lost - closed_form).abs() < 1e-6, "{lost} vs {closed_form}");
+        let lag = 0.3 * 0.5 / 0.36;
+        assert!(
+            ((x - x_y) - lag - lost).abs() < 1e-6,
+            "{} vs {lost}",
+            x - x_y - lag
+        );
+        assert!((v - v_y).abs() < 1e-9, "the velocity is kept");
+        // The plain form reports none.
+        assert_eq!(
+            tracking(Form::Plain, 0.3).shortfall_rates([&history]),
+            [0.0]
+        );
     }
 
     #[test]

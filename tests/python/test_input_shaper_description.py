@@ -35,7 +35,7 @@ def test_interface_is_the_documented_contract():
 def test_outputs_declare_direct_feedthrough_from_their_own_axis_only():
     md = read_model_description(str(fmu_path("InputShaper")))
     deps = {u.variable.name: [d.name for d in u.dependencies] for u in md.outputs}
-    assert deps == {"y_x": ["u_x"], "y_y": ["u_y"]}
+    assert deps == {"y_x": ["u_x"], "y_y": ["u_y"], "shortfall_x": [], "shortfall_y": []}
 
 
 # Expected figures (zeta = 0, DESIGN.md section 3): ZV has 2 impulses over half a period and

@@ -117,8 +117,8 @@ def test_simulate_fmu_with_a_step_and_a_trapezoid_input():
 
 def test_memory_of_the_filter_does_not_grow_with_the_run(master):
     # 15 000 steps of 1 ms: the serialized state holds the input history, which must stay
-    # one shaper duration long (1 / f_n = 3.17 s: at most 3 175 pieces of 24 bytes per axis)
-    # however long the run.
+    # one shaper duration long (1 / f_n = 3.17 s: at most 3 175 pieces of 32 bytes per axis:
+    # start, value, slope and the integral so far) however long the run.
     m = master().start({"shaper": ITEMS["ZVD"], "f_n": F_N})
     sizes = []
     t = 0.0
@@ -130,6 +130,6 @@ def test_memory_of_the_filter_does_not_grow_with_the_run(master):
         state = m.slave.getFMUstate()
         sizes.append(len(m.slave.serializeFMUstate(state)))
         m.slave.freeFMUstate(state)
-    bound = 2 * (1.0 / F_N / 0.001 + 3) * 24 + 2048
+    bound = 2 * (1.0 / F_N / 0.001 + 3) * 32 + 2048
     assert max(sizes) <= bound, sizes
-    assert max(sizes) - min(sizes) <= 2 * 2 * 24, sizes
+    assert max(sizes) - min(sizes) <= 2 * 2 * 32, sizes

@@ -84,7 +84,10 @@ def test_interface_is_the_documented_contract():
         assert variables[name].causality == "output", name
     assert variables["done"].type == "Boolean"
     assert variables["duration"].causality == "calculatedParameter"
-    assert not [v for v in md.modelVariables if v.causality == "input"]
+    inputs = {v.name: v for v in md.modelVariables if v.causality == "input"}
+    assert sorted(inputs) == ["extension_x", "extension_y"]
+    assert all(v.unit == "m" and float(v.start) == 0.0 for v in inputs.values())
+    assert variables["extend_cruise"].type == "Boolean" and variables["extend_cruise"].start == "false"
     rope = ["l_dot_ref", "l_ddot_ref"]
     assert [variables[n].unit for n in rope] == ["m/s", "m/s2"]
     assert {u.variable.name: u.dependencies for u in md.outputs} == {n: [] for n in OUTPUTS + ["done"] + rope}
@@ -253,3 +256,17 @@ def test_the_hoist_gives_the_rope_speed_exactly_and_its_blend_is_checked_at_exit
     with pytest.raises(FMICallException):
         bad.slave.exitInitializationMode()
     assert any("hoist_blend = 0.2 is not allowed" in t and "|hoist_change| / hoist_speed" in t for _, _, t, _ in bad.errors())
+
+
+def test_extension_lengthens_the_cruise_only_with_extend_cruise(master):
+    # extension_x = 0.1 m held from the start: with extend_cruise the x axis cruises
+    # 0.1 / 0.525 s longer and ends at 8.1 m (duration 20.429 s); without, the input is
+    # ignored and the move ends at 8 m.
+    for extend, target in [(True, 8.1), (False, 8.0)]:
+        m = master("MotionProfile", f"extend {extend}").start({"extend_cruise": extend})
+        m.set("extension_x", 0.1)
+        for k in range(2500):
+            m.slave.doStep(k * 0.01, 0.01)
+        assert m.real("x_ref") == pytest.approx(target, abs=1e-12)
+        assert m.real("y_ref") == pytest.approx(4.0, abs=1e-12)
+    assert m.real("duration") == pytest.approx(T_PAPER, abs=1e-9)

@@ -98,9 +98,13 @@ def fmpy_run(ssp, ssd, window_start):
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
     # fmpy's master does not apply the SSD's bindings: they are handed over as its set.
+    # It sets a Boolean to `value != 0.0` (its literals are not converted), so a Boolean
+    # goes as a Python bool.
     parameters = ParameterSet(name=parameter_set_name(ssd))
+    literal = {"true": True, "false": False}
     parameters.parameters = [
-        Parameter(name=f"{c}.{n}", type=kind, value=value) for (c, n), (kind, value) in bound(ssd).items()
+        Parameter(name=f"{c}.{n}", type=kind, value=literal[value] if kind == "Boolean" else value)
+        for (c, n), (kind, value) in bound(ssd).items()
     ]
     h = step_size(ssd)
     r = simulate_ssp(str(ssp), stop_time=stop_time(ssd), step_size=h, parameter_set=parameters)
@@ -228,3 +232,52 @@ def test_without_the_loop_the_shaper_stays_fixed(ssp, ssd_bytes, tmp_path, runs,
         fixed = study["fixed"].metrics(axis)["residual"]
         assert abs(unlooped["residual"][axis] - fixed) <= tolerance(study, axis) + 0.01 * fixed, axis
         assert unlooped["residual"][axis] > 2.5 * runs["libcosim"]["residual"][axis], axis
+
+
+def variant(ssp, ssd_bytes, tmp_path, name, value):
+    """A copy of the system with the Profile's Boolean binding `name` set to `value`."""
+    document = etree.fromstring(ssd_bytes)
+    (binding,) = document.xpath(
+        f"//ssd:Component[@name='Profile']//ssv:Parameter[@name='{name}']/ssv:Boolean", namespaces=NS
+    )
+    binding.set("value", value)
+    path = tmp_path / f"{name}-{value}.ssp"
+    with zipfile.ZipFile(ssp) as source, zipfile.ZipFile(path, "w") as target:
+        for entry in source.namelist():
+            data = source.read(entry)
+            if entry == "SystemStructure.ssd":
+                data = etree.tostring(document, xml_declaration=True, encoding="UTF-8")
+            target.writestr(entry, data)
+    return path, document
+
+
+def final_positions(path, document):
+    """The carts' final positions in libcosim."""
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+
+    execution = CosimExecution.from_ssp_file(str(path))
+    crane = execution.slave_index_from_instance_name("Crane")
+    vr = {v.name.decode(): v.reference for v in execution.slave_variables(crane)}
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer)
+    assert execution.simulate_until(round(stop_time(document) * 1e9))
+    return observer.last_real_values(crane, [vr["x"], vr["y"]])
+
+
+def test_the_cruise_correction_ends_x_on_target_with_the_same_swing(ssp, ssd_bytes, tmp_path, runs, study):
+    # Profile.extend_cruise = true: the shaper's shortfall (the travel its shrinking delays
+    # lose, measured as they change) lengthens the profile's cruise until each axis brakes.
+    # x brakes at 16.2 s, after the hoist: it ends on target, within 3 mm (the kinematic
+    # drive's own hold error is 1 mm, see the fixed designs), against 97 mm short without;
+    # its residual swing is unchanged (1 %). y brakes at 8.6 s, during the hoist: only the
+    # shortfall lost by then is made up (it ends about 49 mm short instead of 97 mm).
+    off = final_positions(*variant(ssp, ssd_bytes, tmp_path, "extend_cruise", "false"))
+    path, document = variant(ssp, ssd_bytes, tmp_path, "extend_cruise", "true")
+    on = final_positions(path, document)
+    assert 8.0 - off[0] > 0.09 and 4.0 - off[1] > 0.09
+    assert abs(on[0] - 8.0) < 0.003
+    assert 0.0 < 4.0 - on[1] < 0.6 * (4.0 - off[1])
+    corrected = libcosim_run(path, document, study["tracking"].window_start + 0.2)
+    for axis in (0, 1):
+        assert corrected["residual"][axis] <= 1.01 * runs["libcosim"]["residual"][axis], axis
