@@ -86,6 +86,17 @@ def bound(ssd):
     return values
 
 
+def write_variant(ssp, document, path):
+    """A copy of the archive `ssp` at `path` with `document` as its SystemStructure.ssd."""
+    with zipfile.ZipFile(ssp) as source, zipfile.ZipFile(path, "w") as target:
+        for name in source.namelist():
+            data = source.read(name)
+            if name == "SystemStructure.ssd":
+                data = etree.tostring(document, xml_declaration=True, encoding="UTF-8")
+            target.writestr(name, data)
+    return path
+
+
 def parameter_set_name(ssd):
     names = {s.get("name") for s in ssd.iterfind(".//ssv:ParameterSet", NS)}
     assert len(names) == 1, names
@@ -390,13 +401,7 @@ def test_libcosim_and_ecos_apply_the_ssd_parameter_bindings(ssp, ssd_bytes, tmp_
         "//ssd:Component[@name='Profile']//ssv:Parameter[@name='X']/ssv:Real", namespaces=NS
     )
     x.set("value", "6")
-    variant = tmp_path / "Variant.ssp"
-    with zipfile.ZipFile(ssp) as source, zipfile.ZipFile(variant, "w") as target:
-        for name in source.namelist():
-            data = source.read(name)
-            if name == "SystemStructure.ssd":
-                data = etree.tostring(document, xml_declaration=True, encoding="UTF-8")
-            target.writestr(name, data)
+    variant = write_variant(ssp, document, tmp_path / "Variant.ssp")
 
     log_output_level(CosimLogLevel.ERROR)
     execution = CosimExecution.from_ssp_file(str(variant))

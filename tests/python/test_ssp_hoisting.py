@@ -30,7 +30,7 @@ import pytest
 from lxml import etree
 
 from conftest import FMU_DIR
-from test_ssp import NS, assert_valid_ssd, bound, parameter_set_name, step_size, stop_time
+from test_ssp import NS, assert_valid_ssd, bound, parameter_set_name, step_size, stop_time, write_variant
 
 
 import hoisting
@@ -219,13 +219,7 @@ def test_without_the_loop_the_shaper_stays_fixed(ssp, ssd_bytes, tmp_path, runs,
     connection.getparent().remove(connection)
     (connector,) = document.xpath("//ssd:Component[@name='Shaper']//ssd:Connector[@name='f_n_in']", namespaces=NS)
     connector.getparent().remove(connector)
-    variant = tmp_path / "Unlooped.ssp"
-    with zipfile.ZipFile(ssp) as source, zipfile.ZipFile(variant, "w") as target:
-        for name in source.namelist():
-            data = source.read(name)
-            if name == "SystemStructure.ssd":
-                data = etree.tostring(document, xml_declaration=True, encoding="UTF-8")
-            target.writestr(name, data)
+    variant = write_variant(ssp, document, tmp_path / "Unlooped.ssp")
     unlooped = libcosim_run(variant, document, study["tracking"].window_start)
     assert np.all(unlooped["f_n_in"] == unlooped["f_n_in"][0])
     for axis in (0, 1):
@@ -241,14 +235,7 @@ def variant(ssp, ssd_bytes, tmp_path, name, value):
         f"//ssd:Component[@name='Profile']//ssv:Parameter[@name='{name}']/ssv:Boolean", namespaces=NS
     )
     binding.set("value", value)
-    path = tmp_path / f"{name}-{value}.ssp"
-    with zipfile.ZipFile(ssp) as source, zipfile.ZipFile(path, "w") as target:
-        for entry in source.namelist():
-            data = source.read(entry)
-            if entry == "SystemStructure.ssd":
-                data = etree.tostring(document, xml_declaration=True, encoding="UTF-8")
-            target.writestr(entry, data)
-    return path, document
+    return write_variant(ssp, document, tmp_path / f"{name}-{value}.ssp"), document
 
 
 def final_positions(path, document):
