@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InputShaper" guid="{26713ca5-f30f-631e-e389-7acbd5d012b9}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InputShaper" guid="{f4daac86-c193-32f6-b546-f86e459fada6}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -87,7 +87,7 @@
     <ScalarVariable name="shaper_item" valueReference="17" description="shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 10 (ThreeHumpEI) overrides it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="10" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="shortfall_x" valueReference="18" description="With track_frequency and jacobian_form on an acceleration: the travel the x axis has lost so far because the delays changed while it moved (m; the carts end this much short). Connect to MotionProfile&apos;s extension_x to end on target. 0 otherwise" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="shortfall_x" valueReference="18" description="With track_frequency and jacobian_form on an acceleration: the displacement the x axis has lost so far because the delays changed while it moved (m, signed like the move: the carts end this much short). Connect to MotionProfile&apos;s extension_x to end on target. 0 otherwise" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="shortfall_y" valueReference="19" description="As shortfall_x, for the y axis" causality="output" variability="continuous" initial="calculated">

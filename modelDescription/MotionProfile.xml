@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MotionProfile" guid="{65b18914-3c09-6375-9548-0e1824a22711}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MotionProfile" guid="{a37c7bfc-2d2e-a738-d1c2-148f2414c9da}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MotionProfile" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -83,7 +83,7 @@
     <ScalarVariable name="extend_cruise" valueReference="19" description="Let the inputs extension_x and extension_y lengthen each axis&apos;s cruise while it has not begun braking (false: they are ignored and the move is the closed-form trapezoid)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="extension_x" valueReference="20" description="With extend_cruise: extra travel of the x axis along its move (m; negative shortens the cruise), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper&apos;s shortfall_x" causality="input" variability="continuous">
+    <ScalarVariable name="extension_x" valueReference="20" description="With extend_cruise: extra displacement of the x axis, signed like X (in the direction of the move it lengthens the cruise, against it shortens it), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper&apos;s shortfall_x" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="extension_y" valueReference="21" description="As extension_x, for the y axis" causality="input" variability="continuous">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{7b07fddb-b431-5e11-9fd9-403a3c461683}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{9c834b22-4deb-9ca0-ee8a-219bcfc3703a}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="MotionProfile" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -50,7 +50,7 @@
     <Float64 name="l_dot_ref" valueReference="17" description="Rope speed reference (positive paying out), for the crane&apos;s l_dot" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
     <Float64 name="l_ddot_ref" valueReference="18" description="Rope acceleration reference: the derivative of l_dot_ref" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
     <Boolean name="extend_cruise" valueReference="19" description="Let the inputs extension_x and extension_y lengthen each axis&apos;s cruise while it has not begun braking (false: they are ignored and the move is the closed-form trapezoid)" causality="parameter" variability="fixed" initial="exact" start="false"/>
-    <Float64 name="extension_x" valueReference="20" description="With extend_cruise: extra travel of the x axis along its move (m; negative shortens the cruise), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper&apos;s shortfall_x" causality="input" variability="continuous" declaredType="m" start="0"/>
+    <Float64 name="extension_x" valueReference="20" description="With extend_cruise: extra displacement of the x axis, signed like X (in the direction of the move it lengthens the cruise, against it shortens it), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper&apos;s shortfall_x" causality="input" variability="continuous" declaredType="m" start="0"/>
     <Float64 name="extension_y" valueReference="21" description="As extension_x, for the y axis" causality="input" variability="continuous" declaredType="m" start="0"/>
   </ModelVariables>
   <ModelStructure>

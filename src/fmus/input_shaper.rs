@@ -168,7 +168,7 @@ static VARIABLES: [Variable; 20] = [
     Variable::real_output(
         "shortfall_x",
         vr::SHORTFALL_X,
-        "With track_frequency and jacobian_form on an acceleration: the travel the x axis has lost so far because the delays changed while it moved (m; the carts end this much short). Connect to MotionProfile's extension_x to end on target. 0 otherwise",
+        "With track_frequency and jacobian_form on an acceleration: the displacement the x axis has lost so far because the delays changed while it moved (m, signed like the move: the carts end this much short). Connect to MotionProfile's extension_x to end on target. 0 otherwise",
     ),
     Variable::real_output(
         "shortfall_y",

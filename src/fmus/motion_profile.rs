@@ -100,7 +100,7 @@ static VARIABLES: [Variable; 22] = [
     Variable::real_output("l_ddot_ref", vr::L_DDOT_REF, "Rope acceleration reference: the derivative of l_dot_ref")
         .unit(Unit::METRE_PER_SECOND_SQUARED),
     Variable::boolean_parameter("extend_cruise", vr::EXTEND_CRUISE, false, "Let the inputs extension_x and extension_y lengthen each axis's cruise while it has not begun braking (false: they are ignored and the move is the closed-form trapezoid)"),
-    Variable::real_input("extension_x", vr::EXTENSION_X, 0.0, "With extend_cruise: extra travel of the x axis along its move (m; negative shortens the cruise), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper's shortfall_x")
+    Variable::real_input("extension_x", vr::EXTENSION_X, 0.0, "With extend_cruise: extra displacement of the x axis, signed like X (in the direction of the move it lengthens the cruise, against it shortens it), taken at the peak velocity before braking and fixed once braking begins; e.g. InputShaper's shortfall_x")
         .unit(Unit::METRE),
     Variable::real_input("extension_y", vr::EXTENSION_Y, 0.0, "As extension_x, for the y axis")
         .unit(Unit::METRE),
