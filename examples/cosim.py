@@ -2,6 +2,7 @@
 messages captured, values read and written by name. Used by the paper's master and by the
 tests."""
 
+import atexit
 import pathlib
 import shutil
 import tempfile
@@ -33,6 +34,25 @@ def _route(env, instance_name, status, category, message):
 
 _ROUTE = fmi2CallbackLoggerTYPE(_route)
 
+# Each FMU file is read and unpacked once per process and its folder shared by all its
+# Slaves (instances of one FMU share its library anyway): (path, mtime, size) -> (model
+# description, folder). The folders sit below one root, made here, so that worker
+# processes forked from this one unpack below it too and one clean-up at exit removes all.
+_UNPACKED = {}
+_ROOT = tempfile.mkdtemp(prefix="cosim-")
+atexit.register(shutil.rmtree, _ROOT, ignore_errors=True)
+
+
+def _unpacked(path):
+    """The model description and unpacked folder of the FMU at `path` (a changed file is
+    unpacked again)."""
+    stat = path.stat()
+    key = (str(path.resolve()), stat.st_mtime_ns, stat.st_size)
+    if key not in _UNPACKED:
+        folder = extract(str(path), tempfile.mkdtemp(dir=_ROOT))
+        _UNPACKED[key] = (read_model_description(str(path)), folder)
+    return _UNPACKED[key]
+
 
 class Slave:
     """One instance of the co-simulation FMU at `path`.
@@ -42,8 +62,7 @@ class Slave:
 
     def __init__(self, path, instance_name="instance"):
         self.path = pathlib.Path(path)
-        self.description = read_model_description(str(self.path))
-        self.directory = extract(str(self.path), tempfile.mkdtemp())
+        self.description, self.directory = _unpacked(self.path)
         self.variables = {v.name: v for v in self.description.modelVariables}
         self.vr = {name: v.valueReference for name, v in self.variables.items()}
         self.messages = []
@@ -103,7 +122,6 @@ class Slave:
             self.slave.freeInstance()
         finally:
             _SLAVES.pop(id(self), None)
-            shutil.rmtree(self.directory, ignore_errors=True)
 
 
 __all__ = ["Slave", "FMICallException"]

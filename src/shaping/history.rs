@@ -126,6 +126,28 @@ impl InputHistory {
     /// search of this query stream ended) and leaving it where this one ends. The same
     /// piece as the binary search of `at`, found in O(1) while queries move forward.
     pub fn at_from(&self, s: f64, cursor: &mut u64) -> f64 {
+        let after = self.locate(s, cursor);
+        self.value_before(after, s)
+    }
+
+    /// The integral of the input from the first piece's start to `s` (negative before it:
+    /// the rest value times the time to the first piece), searched from `cursor` like
+    /// [`at_from`](Self::at_from).
+    pub fn integral_from(&self, s: f64, cursor: &mut u64) -> f64 {
+        let after = self.locate(s, cursor);
+        match (after, self.pieces.front()) {
+            (_, None) => 0.0,
+            (0, Some(first)) => self.rest * (s - first.start),
+            (k, _) => {
+                let piece = &self.pieces[k - 1];
+                piece.area + piece.integral_to(s)
+            }
+        }
+    }
+
+    /// How many pieces start at or before `s` (within the tolerance), walking from
+    /// `cursor` and leaving it there as an absolute index.
+    fn locate(&self, s: f64, cursor: &mut u64) -> usize {
         let limit = s + instant_tolerance(s);
         let len = self.pieces.len();
         let mut after = (cursor.saturating_sub(self.dropped) as usize).min(len);
@@ -136,23 +158,7 @@ impl InputHistory {
             after -= 1;
         }
         *cursor = self.dropped + after as u64;
-        self.value_before(after, s)
-    }
-
-    /// The integral of the input from the first piece's start to `s` (negative before it:
-    /// the rest value times the time to the first piece), searched from `cursor` like
-    /// [`at_from`](Self::at_from).
-    pub fn integral_from(&self, s: f64, cursor: &mut u64) -> f64 {
-        self.at_from(s, cursor);
-        let after = (*cursor - self.dropped) as usize;
-        match (after, self.pieces.front()) {
-            (_, None) => 0.0,
-            (0, Some(first)) => self.rest * (s - first.start),
-            (k, _) => {
-                let piece = &self.pieces[k - 1];
-                piece.area + piece.integral_to(s)
-            }
-        }
+        after
     }
 
     /// The input at `s` when `after` pieces start at or before it.
@@ -181,27 +187,23 @@ impl SearchHints {
         Self((0..streams).map(|_| Cell::new(0)).collect())
     }
 
-    /// `history` at time `s` for query stream `stream` (a binary search for a stream
-    /// without a hint).
+    /// `history` at time `s` for query stream `stream` ([`InputHistory::at_from`]).
     pub fn value_at(&self, stream: usize, history: &InputHistory, s: f64) -> f64 {
-        match self.0.get(stream) {
-            Some(hint) => {
-                let mut cursor = hint.get();
-                let value = history.at_from(s, &mut cursor);
-                hint.set(cursor);
-                value
-            }
-            None => history.at(s),
-        }
+        self.search(stream, |cursor| history.at_from(s, cursor))
     }
 
     /// The integral of `history` up to `s` for query stream `stream`
-    /// ([`InputHistory::integral_from`]; a stream without a hint searches from the
-    /// first piece).
+    /// ([`InputHistory::integral_from`]).
     pub fn integral_at(&self, stream: usize, history: &InputHistory, s: f64) -> f64 {
+        self.search(stream, |cursor| history.integral_from(s, cursor))
+    }
+
+    /// Run `query` from the stream's cursor and keep where it ended; a stream without a
+    /// hint searches from the first piece.
+    fn search(&self, stream: usize, query: impl FnOnce(&mut u64) -> f64) -> f64 {
         let hint = self.0.get(stream);
         let mut cursor = hint.map_or(0, Cell::get);
-        let value = history.integral_from(s, &mut cursor);
+        let value = query(&mut cursor);
         if let Some(hint) = hint {
             hint.set(cursor);
         }

@@ -21,7 +21,7 @@ use std::fmt;
 
 use super::history::{InputHistory, SearchHints};
 use super::impulses::ImpulseSequence;
-use super::phase_clock::PhaseClock;
+use super::phase_clock::{Lagged, PhaseClock};
 use crate::validation::{check, RangeError};
 
 /// How the delayed inputs are weighted.
@@ -151,27 +151,25 @@ impl TrackingShaper {
         histories: [&InputHistory; N],
         current: [f64; N],
     ) -> [f64; N] {
-        let frequency_now = self.clock.frequency();
         let mut y = [0.0; N];
-        for (k, (&a, &phase)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
-            if phase == 0.0 {
-                for (y, u) in y.iter_mut().zip(current) {
-                    *y += a * u;
-                }
-                continue;
+        for (&a, _) in self
+            .amplitudes
+            .iter()
+            .zip(&self.phases)
+            .filter(|(_, &p)| p == 0.0)
+        {
+            for (y, u) in y.iter_mut().zip(current) {
+                *y += a * u;
             }
-            let lagged = self.clock.lagged(phase);
+        }
+        let frequency_now = self.clock.frequency();
+        for (k, a, lagged) in self.delayed() {
             let weight = match self.form {
                 Form::Plain => 1.0,
                 Form::Jacobian => frequency_now / lagged.frequency,
             };
             for (j, (y, history)) in y.iter_mut().zip(histories).enumerate() {
-                let stream = if j < HINTED_SIGNALS {
-                    k * HINTED_SIGNALS + j
-                } else {
-                    usize::MAX
-                };
-                *y += a * weight * self.hints.value_at(stream, history, lagged.time);
+                *y += a * weight * self.hints.value_at(stream(k, j), history, lagged.time);
             }
         }
         y
@@ -190,22 +188,33 @@ impl TrackingShaper {
             return rates;
         }
         let frequency_now = self.clock.frequency();
-        for (k, (&a, &phase)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
-            if phase == 0.0 {
-                continue;
-            }
-            let lagged = self.clock.lagged(phase);
+        for (k, a, lagged) in self.delayed() {
             let tau_rate = 1.0 - frequency_now / lagged.frequency;
             for (j, (rate, history)) in rates.iter_mut().zip(histories).enumerate() {
-                let stream = if j < HINTED_SIGNALS {
-                    k * HINTED_SIGNALS + j
-                } else {
-                    usize::MAX
-                };
-                *rate -= a * tau_rate * self.hints.integral_at(stream, history, lagged.time);
+                *rate -= a * tau_rate * self.hints.integral_at(stream(k, j), history, lagged.time);
             }
         }
         rates
+    }
+
+    /// The delayed impulses now: their index, amplitude, and the instant their delay
+    /// reaches back to (with the frequency there).
+    fn delayed(&self) -> impl Iterator<Item = (usize, f64, Lagged)> + '_ {
+        self.amplitudes
+            .iter()
+            .zip(&self.phases)
+            .enumerate()
+            .filter(|(_, (_, &phase))| phase != 0.0)
+            .map(|(k, (&a, &phase))| (k, a, self.clock.lagged(phase)))
+    }
+}
+
+/// The search-hint stream of impulse `k` on signal `j` (none beyond [`HINTED_SIGNALS`]).
+fn stream(k: usize, j: usize) -> usize {
+    if j < HINTED_SIGNALS {
+        k * HINTED_SIGNALS + j
+    } else {
+        usize::MAX
     }
 }
 

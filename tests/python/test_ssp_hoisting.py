@@ -23,14 +23,24 @@ at 0.1 % of the residual; 1 % is added for them.
 """
 
 import math
-import zipfile
 
 import numpy as np
 import pytest
 from lxml import etree
 
 from conftest import FMU_DIR
-from test_ssp import NS, assert_valid_ssd, bound, parameter_set_name, step_size, stop_time, write_variant
+# The SSD fixtures read the archive of this module's `ssp` fixture.
+from test_ssp import (  # noqa: F401 (fixtures)
+    NS,
+    assert_valid_ssd,
+    bound,
+    parameter_set_name,
+    ssd,
+    ssd_bytes,
+    step_size,
+    stop_time,
+    write_variant,
+)
 
 
 import hoisting
@@ -48,17 +58,6 @@ def ssp():
     if not SSP.is_file():
         pytest.fail(f"{SSP} is missing: build the FMUs first with scripts/build-fmus")
     return SSP
-
-
-@pytest.fixture(scope="module")
-def ssd_bytes(ssp):
-    with zipfile.ZipFile(ssp) as z:
-        return z.read("SystemStructure.ssd")
-
-
-@pytest.fixture(scope="module")
-def ssd(ssd_bytes):
-    return etree.fromstring(ssd_bytes)
 
 
 def test_ssd_validates_and_carries_the_openmodelica_annotation(ssd_bytes, ssd, tmp_path):
