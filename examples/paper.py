@@ -44,7 +44,7 @@ F_N_DESIGN = math.sqrt(G / L_DESIGN) / (2 * math.pi)
 # InputShaper's `shaper` items (the paper's study uses none, ZV, ZVD and EI).
 SHAPER_ITEMS = {
     "none": 1, "ZV": 2, "ZVD": 3, "ZVDD": 4, "ZVDDD": 5, "EI": 6,
-    "MZV": 7, "SinghoseEI": 8, "TwoHumpEI": 9, "ThreeHumpEI": 10,
+    "MZV": 7, "SinghoseEI": 8, "TwoHumpEI": 9, "ThreeHumpEI": 10, "SI": 11,
 }
 DRIVES = {"PD": 1, "kinematic": 3}  # OverheadCrane's `mode` items: position, kinematic
 # The communication step: about 10 ms, chosen to divide the shaper's tap spacing (half a

@@ -20,6 +20,7 @@ ITEMS = {
     "SinghoseEI": 8,
     "TwoHumpEI": 9,
     "ThreeHumpEI": 10,
+    "SI": 11,
 }
 
 

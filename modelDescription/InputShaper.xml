@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InputShaper" guid="{f4daac86-c193-32f6-b546-f86e459fada6}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InputShaper" guid="{83e88ba0-f3c6-a4b4-e71e-6e2e0d6becfd}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -22,6 +22,7 @@
         <Item name="SinghoseEI" value="8" description="Singhose&apos;s EI: 3 impulses over one period, V_tol at the design frequency; damped by curve fit, zeta &lt;= 0.3."/>
         <Item name="TwoHumpEI" value="9" description="Two-hump EI: 4 impulses over 1.5 periods, two V_tol humps, very wide band; V_tol 5 % if zeta &gt; 0 (&lt;= 0.3)."/>
         <Item name="ThreeHumpEI" value="10" description="Three-hump EI: 5 impulses over 2 periods, three V_tol humps, widest band; V_tol 5 % if zeta &gt; 0 (&lt;= 0.2)."/>
+        <Item name="SI" value="11" description="Specified insensitivity: the shortest shaper with V &lt;= V_tol over the whole band [f_low, f_high], designed at initialization."/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -84,13 +85,40 @@
     <ScalarVariable name="duration_max" valueReference="16" description="Longest delay the shaper may need (&gt; 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused; it bounds the input history kept to duration_max / step pieces per axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="60"/>
     </ScalarVariable>
-    <ScalarVariable name="shaper_item" valueReference="17" description="shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 10 (ThreeHumpEI) overrides it" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="10" start="0"/>
+    <ScalarVariable name="shaper_item" valueReference="17" description="shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 11 (SI) overrides it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="11" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="shortfall_x" valueReference="18" description="With track_frequency and jacobian_form on an acceleration: the displacement the x axis has lost so far because the delays changed while it moved (m, signed like the move: the carts end this much short). Connect to MotionProfile&apos;s extension_x to end on target. 0 otherwise" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <ScalarVariable name="shortfall_y" valueReference="19" description="As shortfall_x, for the y axis" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="f_low" valueReference="20" description="Lowest frequency of the band the SI shaper covers (&gt; 0), with damping zeta" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="0.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_high" valueReference="21" description="Highest frequency of the band the SI shaper covers (&gt;= f_low; = f_low for one frequency)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper2" valueReference="22" description="Shaper design for a second mode (none: one mode); the output is the first design convolved with it, and two SI modes are designed together over both bands" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ShaperDesign" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_n2" valueReference="23" description="Design frequency of the second mode (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta2" valueReference="24" description="Damping ratio of the second mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_low2" valueReference="25" description="Lowest frequency of the second mode&apos;s SI band (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_high2" valueReference="26" description="Highest frequency of the second mode&apos;s SI band (&gt;= f_low2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="1.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaper2_item" valueReference="27" description="shaper2 as an Integer, for importers that cannot set Enumeration variables: 0 (default) keeps shaper2; an item number 1 (none) .. 11 (SI) overrides it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="11" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_band" valueReference="28" description="Largest residual vibration of the designed shaper over [f_low, f_high] (damping zeta) and, with shaper2 other than none, over [f_low2, f_high2] (zeta2) too (fraction; at most V_tol for SI)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
@@ -110,6 +138,7 @@
       <Unknown index="12"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
+      <Unknown index="29"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

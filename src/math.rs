@@ -47,6 +47,12 @@ pub fn asin(x: f64) -> f64 {
     libm::asin(x)
 }
 
+/// Arc cosine of `x`, in [0, pi].
+#[inline]
+pub fn acos(x: f64) -> f64 {
+    libm::acos(x)
+}
+
 /// `e^x`.
 #[inline]
 pub fn exp(x: f64) -> f64 {

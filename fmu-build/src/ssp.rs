@@ -857,10 +857,10 @@ mod tests {
         );
 
         const NO_SUCH_ITEM: Component = Component {
-            parameters: &[&[("shaper_item", Binding::Integer(11))]],
+            parameters: &[&[("shaper_item", Binding::Integer(12))]],
             ..SHAPER
         };
-        assert!(refused(&system(&[NO_SUCH_ITEM], &[])).contains("11 is outside [0, 10]"));
+        assert!(refused(&system(&[NO_SUCH_ITEM], &[])).contains("12 is outside [0, 11]"));
 
         const REAL_ON_BOOLEAN: Component = Component {
             parameters: &[&[("track_frequency", Binding::Real(1.0))]],

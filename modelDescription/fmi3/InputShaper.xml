@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{1b65a72a-abdd-54ba-1370-ab66dacbf27c}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{279ec267-7a4e-12d1-fd64-4bf924acddd4}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -23,6 +23,7 @@
       <Item name="SinghoseEI" value="8" description="Singhose&apos;s EI: 3 impulses over one period, V_tol at the design frequency; damped by curve fit, zeta &lt;= 0.3."/>
       <Item name="TwoHumpEI" value="9" description="Two-hump EI: 4 impulses over 1.5 periods, two V_tol humps, very wide band; V_tol 5 % if zeta &gt; 0 (&lt;= 0.3)."/>
       <Item name="ThreeHumpEI" value="10" description="Three-hump EI: 5 impulses over 2 periods, three V_tol humps, widest band; V_tol 5 % if zeta &gt; 0 (&lt;= 0.2)."/>
+      <Item name="SI" value="11" description="Specified insensitivity: the shortest shaper with V &lt;= V_tol over the whole band [f_low, f_high], designed at initialization."/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -33,7 +34,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="20" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="20" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="29" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="shaper" valueReference="0" description="Shaper design" causality="parameter" variability="fixed" initial="exact" declaredType="ShaperDesign" start="2"/>
     <Float64 name="f_n" valueReference="1" description="Design frequency of the mode to cancel (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.3153"/>
     <Float64 name="zeta" valueReference="2" description="Design damping ratio of the mode, in [0, 1) (curve-fitted EI designs: [0, 0.3] or [0, 0.2])" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
@@ -51,9 +52,18 @@
     <Float64 name="f_n_min" valueReference="14" description="Lowest f_n_in accepted with track_frequency (&gt; 0): the input history kept covers the delays at this frequency" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.05"/>
     <Float64 name="f_n_in" valueReference="15" description="Frequency to track (with track_frequency), &gt;= f_n_min; over each step the shaper&apos;s frequency moves linearly to it. 0 stands for no value yet (some masters start connected inputs at 0): the shaper keeps its current frequency" causality="input" variability="continuous" declaredType="Hz" start="0.3153"/>
     <Float64 name="duration_max" valueReference="16" description="Longest delay the shaper may need (&gt; 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused; it bounds the input history kept to duration_max / step pieces per axis" causality="parameter" variability="fixed" initial="exact" declaredType="s" start="60"/>
-    <Int32 name="shaper_item" valueReference="17" description="shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 10 (ThreeHumpEI) overrides it" causality="parameter" variability="fixed" initial="exact" min="0" max="10" start="0"/>
+    <Int32 name="shaper_item" valueReference="17" description="shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 11 (SI) overrides it" causality="parameter" variability="fixed" initial="exact" min="0" max="11" start="0"/>
     <Float64 name="shortfall_x" valueReference="18" description="With track_frequency and jacobian_form on an acceleration: the displacement the x axis has lost so far because the delays changed while it moved (m, signed like the move: the carts end this much short). Connect to MotionProfile&apos;s extension_x to end on target. 0 otherwise" causality="output" variability="continuous" initial="calculated"/>
     <Float64 name="shortfall_y" valueReference="19" description="As shortfall_x, for the y axis" causality="output" variability="continuous" initial="calculated"/>
+    <Float64 name="f_low" valueReference="20" description="Lowest frequency of the band the SI shaper covers (&gt; 0), with damping zeta" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.25"/>
+    <Float64 name="f_high" valueReference="21" description="Highest frequency of the band the SI shaper covers (&gt;= f_low; = f_low for one frequency)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.4"/>
+    <Enumeration name="shaper2" valueReference="22" description="Shaper design for a second mode (none: one mode); the output is the first design convolved with it, and two SI modes are designed together over both bands" causality="parameter" variability="fixed" initial="exact" declaredType="ShaperDesign" start="1"/>
+    <Float64 name="f_n2" valueReference="23" description="Design frequency of the second mode (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="1"/>
+    <Float64 name="zeta2" valueReference="24" description="Damping ratio of the second mode, in [0, 1)" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0"/>
+    <Float64 name="f_low2" valueReference="25" description="Lowest frequency of the second mode&apos;s SI band (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="0.9"/>
+    <Float64 name="f_high2" valueReference="26" description="Highest frequency of the second mode&apos;s SI band (&gt;= f_low2)" causality="parameter" variability="fixed" initial="exact" declaredType="Hz" start="1.1"/>
+    <Int32 name="shaper2_item" valueReference="27" description="shaper2 as an Integer, for importers that cannot set Enumeration variables: 0 (default) keeps shaper2; an item number 1 (none) .. 11 (SI) overrides it" causality="parameter" variability="fixed" initial="exact" min="0" max="11" start="0"/>
+    <Float64 name="V_band" valueReference="28" description="Largest residual vibration of the designed shaper over [f_low, f_high] (damping zeta) and, with shaper2 other than none, over [f_low2, f_high2] (zeta2) too (fraction; at most V_tol for SI)" causality="calculatedParameter" variability="fixed" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="6" dependencies="4"/>
@@ -68,5 +78,6 @@
     <InitialUnknown valueReference="11"/>
     <InitialUnknown valueReference="18"/>
     <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="28"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,11 +5,12 @@ use crate::fmi::{
     SnapshotError, StateReader, StateWriter, TokenCache, Unit, Values, Variable,
 };
 use crate::instant;
+use crate::shaping::band::{largest_residual, Band, BandError};
 use crate::shaping::history::Piece;
 use crate::shaping::phase_clock::{PhaseClock, Segment};
 use crate::shaping::{
-    design, insensitivity, residual_vibration, DelayLine, Form, ImpulseSequence, InputHistory,
-    ShaperKind, TrackingError, TrackingShaper,
+    insensitivity, modes, residual_vibration, DelayLine, Form, ImpulseSequence, InputHistory, Mode,
+    ShaperDesign, ShaperKind, TrackingError, TrackingShaper,
 };
 use crate::validation::positive;
 use std::f64::consts::PI;
@@ -57,6 +58,24 @@ pub mod vr {
     pub const SHORTFALL_X: ValueReference = 18;
     /// `shortfall_y`: travel lost to the changing delays so far, y axis.
     pub const SHORTFALL_Y: ValueReference = 19;
+    /// `f_low`: lowest frequency of the SI band, Hz.
+    pub const F_LOW: ValueReference = 20;
+    /// `f_high`: highest frequency of the SI band, Hz.
+    pub const F_HIGH: ValueReference = 21;
+    /// `shaper2`: the design for a second mode (Enumeration ShaperDesign).
+    pub const SHAPER2: ValueReference = 22;
+    /// `f_n2`: design frequency of the second mode, Hz.
+    pub const F_N2: ValueReference = 23;
+    /// `zeta2`: damping ratio of the second mode.
+    pub const ZETA2: ValueReference = 24;
+    /// `f_low2`: lowest frequency of the second mode's SI band, Hz.
+    pub const F_LOW2: ValueReference = 25;
+    /// `f_high2`: highest frequency of the second mode's SI band, Hz.
+    pub const F_HIGH2: ValueReference = 26;
+    /// `shaper2_item`: `shaper2` as an Integer.
+    pub const SHAPER2_ITEM: ValueReference = 27;
+    /// `V_band`: largest residual vibration over the band(s).
+    pub const V_BAND: ValueReference = 28;
 }
 
 /// Design frequency of the paper's crane: sqrt(9.81 / 2.5) / (2 pi) Hz.
@@ -69,18 +88,25 @@ const F_N_MIN_START: f64 = 0.05;
 /// down to `f_n_min` = 0.05 Hz, 40 s), and at a 1 ms step at most 60 000 input pieces
 /// (1.9 MB) per axis.
 const DURATION_MAX_START: f64 = 60.0;
+/// The SI band by default: the paper's crane with rope lengths of about 1.6 to 4 m.
+const F_LOW_START: f64 = 0.25;
+const F_HIGH_START: f64 = 0.40;
+/// The second mode by default (used only once `shaper2` is set): about 1 Hz.
+const F_N2_START: f64 = 1.0;
+const F_LOW2_START: f64 = 0.9;
+const F_HIGH2_START: f64 = 1.1;
 /// The level at which `I_5` measures the insensitivity.
 const INSENSITIVITY_LEVEL: f64 = 0.05;
 
-/// The `shaper` items, one per `ShaperKind::ALL` entry with its name and description.
-static SHAPER_ITEMS: [EnumerationItem; ShaperKind::ALL.len()] = {
+/// The `shaper` items, one per `ShaperDesign::ALL` entry with its name and description.
+static SHAPER_ITEMS: [EnumerationItem; ShaperDesign::ALL.len()] = {
     let mut items = [EnumerationItem {
         name: "",
         description: "",
-    }; ShaperKind::ALL.len()];
+    }; ShaperDesign::ALL.len()];
     let mut k = 0;
     while k < items.len() {
-        let kind = ShaperKind::ALL[k];
+        let kind = ShaperDesign::ALL[k];
         items[k] = EnumerationItem {
             name: kind.name(),
             description: kind.description(),
@@ -90,13 +116,13 @@ static SHAPER_ITEMS: [EnumerationItem; ShaperKind::ALL.len()] = {
     items
 };
 
-/// The `shaper` choices; item k (from 1) is `ShaperKind::ALL[k - 1]`.
+/// The `shaper` and `shaper2` choices; item k (from 1) is `ShaperDesign::ALL[k - 1]`.
 pub static SHAPER_DESIGN: EnumerationType = EnumerationType {
     name: "ShaperDesign",
     items: &SHAPER_ITEMS,
 };
 
-static VARIABLES: [Variable; 20] = [
+static VARIABLES: [Variable; 29] = [
     Variable::enumeration_parameter("shaper", vr::SHAPER, &SHAPER_DESIGN, 2, "Shaper design"),
     Variable::real_parameter("f_n", vr::F_N, F_N_START, "Design frequency of the mode to cancel (> 0)")
         .unit(Unit::HERTZ),
@@ -163,7 +189,7 @@ static VARIABLES: [Variable; 20] = [
         "shaper_item",
         vr::SHAPER_ITEM,
         &SHAPER_DESIGN,
-        "shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 10 (ThreeHumpEI) overrides it",
+        "shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 11 (SI) overrides it",
     ),
     Variable::real_output(
         "shortfall_x",
@@ -175,11 +201,36 @@ static VARIABLES: [Variable; 20] = [
         vr::SHORTFALL_Y,
         "As shortfall_x, for the y axis",
     ),
+    Variable::real_parameter("f_low", vr::F_LOW, F_LOW_START, "Lowest frequency of the band the SI shaper covers (> 0), with damping zeta")
+        .unit(Unit::HERTZ),
+    Variable::real_parameter("f_high", vr::F_HIGH, F_HIGH_START, "Highest frequency of the band the SI shaper covers (>= f_low; = f_low for one frequency)")
+        .unit(Unit::HERTZ),
+    Variable::enumeration_parameter("shaper2", vr::SHAPER2, &SHAPER_DESIGN, 1, "Shaper design for a second mode (none: one mode); the output is the first design convolved with it, and two SI modes are designed together over both bands"),
+    Variable::real_parameter("f_n2", vr::F_N2, F_N2_START, "Design frequency of the second mode (> 0)")
+        .unit(Unit::HERTZ),
+    Variable::real_parameter("zeta2", vr::ZETA2, ZETA_START, "Damping ratio of the second mode, in [0, 1)")
+        .min(0.0)
+        .max(1.0),
+    Variable::real_parameter("f_low2", vr::F_LOW2, F_LOW2_START, "Lowest frequency of the second mode's SI band (> 0)")
+        .unit(Unit::HERTZ),
+    Variable::real_parameter("f_high2", vr::F_HIGH2, F_HIGH2_START, "Highest frequency of the second mode's SI band (>= f_low2)")
+        .unit(Unit::HERTZ),
+    Variable::enumeration_alias(
+        "shaper2_item",
+        vr::SHAPER2_ITEM,
+        &SHAPER_DESIGN,
+        "shaper2 as an Integer, for importers that cannot set Enumeration variables: 0 (default) keeps shaper2; an item number 1 (none) .. 11 (SI) overrides it",
+    ),
+    Variable::real_calculated(
+        "V_band",
+        vr::V_BAND,
+        "Largest residual vibration of the designed shaper over [f_low, f_high] (damping zeta) and, with shaper2 other than none, over [f_low2, f_high2] (zeta2) too (fraction; at most V_tol for SI)",
+    ),
 ];
 
 static INTERFACE: Interface = Interface {
     model_identifier: "InputShaper",
-    description: "Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency",
+    description: "Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency",
     variables: &VARIABLES,
     enumerations: &[&SHAPER_DESIGN],
     default_experiment: DefaultExperiment {
@@ -198,6 +249,7 @@ struct DesignSummary {
     duration: f64,
     v_design: f64,
     i_5: f64,
+    v_band: f64,
 }
 
 /// The filters of both axes: fixed delays, or delays that track `f_n_in`.
@@ -335,19 +387,31 @@ pub struct InputShaper {
 impl InputShaper {
     /// The designs and filters from `values`, each parameter checked on its own.
     fn build(values: &Values, start_time: f64) -> Result<Self, ModelError> {
-        let kind = SHAPER_DESIGN.choice_or_alias(
-            ("shaper", values.integer(vr::SHAPER)),
-            ("shaper_item", values.integer(vr::SHAPER_ITEM)),
-            &ShaperKind::ALL,
-        )?;
+        let modes = requested_modes(values, true)?;
+        if values.boolean(vr::TRACK_FREQUENCY) && !tracks_one_frequency(&modes) {
+            return Err(ModelError::error(
+                "track_frequency follows the frequency of one mode designed for it: it cannot \
+                 be combined with shaper = SI (a band design) or a second mode (shaper2 other \
+                 than none); use SI over the band the frequency moves in instead of tracking",
+            ));
+        }
+        let v_tol = values.real(vr::V_TOL);
+        let duration_max = positive("duration_max", values.real(vr::DURATION_MAX))?;
+        let shaper = modes::design(&modes, v_tol, duration_max).map_err(design_error)?;
         let (f_n, zeta) = (values.real(vr::F_N), values.real(vr::ZETA));
-        let shaper = design(kind, f_n, zeta, values.real(vr::V_TOL))?;
         let omega_n = 2.0 * PI * f_n;
+        let second_mode = modes[1].design != ShaperDesign::Kind(ShaperKind::None);
+        let bands = if second_mode {
+            vec![modes[0].band, modes[1].band]
+        } else {
+            vec![modes[0].band]
+        };
         let summary = DesignSummary {
             n_impulses: i32::try_from(shaper.len()).unwrap_or(i32::MAX),
             duration: shaper.duration(),
             v_design: residual_vibration(&shaper, omega_n, zeta),
             i_5: insensitivity(&shaper, omega_n, zeta, INSENSITIVITY_LEVEL),
+            v_band: largest_residual(&shaper, &bands),
         };
         Ok(Self {
             filter: Filter::new(shaper, values, start_time)?,
@@ -392,11 +456,14 @@ impl Model for InputShaper {
         Ok(model)
     }
 
-    /// Each value on its own: `duration_max` against the design waits for
-    /// fmi2ExitInitializationMode, so the parameters can be set in any order.
+    /// Each value on its own: `duration_max` against the design and the SI program wait
+    /// for fmi2ExitInitializationMode, so the parameters can be set in any order (and an
+    /// SI design runs once).
     fn check_parameter(values: &Values) -> Result<(), ModelError> {
         positive("duration_max", values.real(vr::DURATION_MAX))?;
-        Self::build(values, 0.0).map(|_| ())
+        positive("f_n_min", values.real(vr::F_N_MIN))?;
+        let modes = requested_modes(values, false)?;
+        modes::check(&modes, values.real(vr::V_TOL)).map_err(design_error)
     }
 
     fn calculate(&self, values: &mut Values) {
@@ -411,6 +478,7 @@ impl Model for InputShaper {
         values.set_real(vr::DURATION, self.summary.duration);
         values.set_real(vr::V_DESIGN, self.summary.v_design);
         values.set_real(vr::I_5, self.summary.i_5);
+        values.set_real(vr::V_BAND, self.summary.v_band);
     }
 
     fn do_step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError> {
@@ -479,6 +547,58 @@ impl Model for InputShaper {
         }
         Ok(())
     }
+}
+
+/// The two modes the parameters ask for (the second with design none unless `shaper2`
+/// is set), each parameter checked for range; with `ordered` false each band edge is
+/// checked alone (`f_high >= f_low` waits for the model, so the edges can be set in any
+/// order).
+fn requested_modes(values: &Values, ordered: bool) -> Result<[Mode; 2], ModelError> {
+    let design = |(name, vr), (alias, alias_vr)| {
+        SHAPER_DESIGN.choice_or_alias(
+            (name, values.integer(vr)),
+            (alias, values.integer(alias_vr)),
+            &ShaperDesign::ALL,
+        )
+    };
+    let band = |(low_name, low_vr), (high_name, high_vr), zeta| {
+        let (low, high) = (values.real(low_vr), values.real(high_vr));
+        let high = if ordered {
+            high
+        } else {
+            positive(high_name, high)?.max(low)
+        };
+        Band::new((low_name, low), (high_name, high), zeta)
+    };
+    let (zeta, zeta2) = (values.real(vr::ZETA), values.real(vr::ZETA2));
+    let first = Mode {
+        design: design(("shaper", vr::SHAPER), ("shaper_item", vr::SHAPER_ITEM))?,
+        f_n: values.real(vr::F_N),
+        zeta,
+        band: band(("f_low", vr::F_LOW), ("f_high", vr::F_HIGH), ("zeta", zeta))?,
+    };
+    let second = Mode {
+        design: design(("shaper2", vr::SHAPER2), ("shaper2_item", vr::SHAPER2_ITEM))?,
+        f_n: positive("f_n2", values.real(vr::F_N2))?,
+        zeta: zeta2,
+        band: band(
+            ("f_low2", vr::F_LOW2),
+            ("f_high2", vr::F_HIGH2),
+            ("zeta2", zeta2),
+        )?,
+    };
+    Ok([first, second])
+}
+
+/// Whether the tracking shaper can follow `modes`: one closed-form mode, the second none.
+fn tracks_one_frequency(modes: &[Mode; 2]) -> bool {
+    matches!(modes[0].design, ShaperDesign::Kind(_))
+        && modes[1].design == ShaperDesign::Kind(ShaperKind::None)
+}
+
+/// A design refusal as the FMU reports it.
+fn design_error(e: BandError) -> ModelError {
+    ModelError::error(e.to_string())
 }
 
 /// The phase clock saved by [`InputShaper::save`], checked.

@@ -43,23 +43,44 @@ pub fn residual_vibration(shaper: &ImpulseSequence, omega: f64, zeta: f64) -> f6
 /// `omega/omega_n = 1` (so I_5% for `level = 0.05`), `omega_n` in rad/s.
 ///
 /// Returns 0 when `V(omega_n) > level` (no band contains the design frequency) or `level` is
-/// NaN, and NaN when `omega_n` is not positive and finite. The band is found by scanning
-/// outwards from 1, in steps of at most 1/256 and 1/64 of the fastest oscillation of V
-/// (period `2 pi/(omega_n t_N)`), then bisecting each edge to full precision. It is searched
-/// within `0 <= omega/omega_n <= 10` and cut at those bounds; `level` is compared with a
-/// relative slack of 1e-12 so that a hump designed to touch `level` counts as inside.
+/// NaN, and NaN when `omega_n` is not positive and finite. The edges are those of
+/// [`band_edges`].
 pub fn insensitivity(shaper: &ImpulseSequence, omega_n: f64, zeta: f64, level: f64) -> f64 {
     if !(omega_n > 0.0 && omega_n.is_finite()) {
         return f64::NAN;
+    }
+    band_edges(shaper, omega_n, zeta, level).map_or(0.0, |(low, high)| high - low)
+}
+
+/// The edges `(low, high)` in `omega/omega_n` of the band where `V <= level` around
+/// `omega/omega_n = 1`, or `None` when `V(omega_n) > level`, `level` is NaN or `omega_n` is
+/// not positive and finite.
+///
+/// The band is found by scanning outwards from 1, in steps of at most 1/256 and 1/64 of the
+/// fastest oscillation of V (period `2 pi/(omega_n t_N)`), then bisecting each edge to full
+/// precision. It is searched within `0 <= omega/omega_n <= 10` and cut at those bounds;
+/// `level` is compared with a relative slack of 1e-12 so that a hump designed to touch
+/// `level` counts as inside.
+pub fn band_edges(
+    shaper: &ImpulseSequence,
+    omega_n: f64,
+    zeta: f64,
+    level: f64,
+) -> Option<(f64, f64)> {
+    if !(omega_n > 0.0 && omega_n.is_finite()) {
+        return None;
     }
     let inside = |ratio: f64| {
         residual_vibration(shaper, ratio * omega_n, zeta) <= level * (1.0 + LEVEL_SLACK)
     };
     if !inside(1.0) {
-        return 0.0;
+        return None;
     }
     let step = scan_step(omega_n * shaper.duration());
-    band_edge(&inside, step, MAX_RATIO) - band_edge(&inside, -step, 0.0)
+    Some((
+        band_edge(&inside, -step, 0.0),
+        band_edge(&inside, step, MAX_RATIO),
+    ))
 }
 
 /// Scan step in `omega/omega_n` for a sequence spanning `omega_n t_N` radians at `omega_n`.

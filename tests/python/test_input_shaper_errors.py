@@ -43,8 +43,8 @@ def test_bad_parameter_is_refused_with_name_value_and_range(master, name, value,
 def test_bad_enumeration_item_is_refused(master):
     m = master().instantiate()
     with pytest.raises(FMICallException):
-        m.set("shaper", 11)
-    assert any("shaper = 11" in t and "1 (none) .. 10 (ThreeHumpEI)" in t for _, _, t, _ in m.errors())
+        m.set("shaper", 12)
+    assert any("shaper = 12" in t and "1 (none) .. 11 (SI)" in t for _, _, t, _ in m.errors())
 
 
 @pytest.mark.parametrize("value", [NAN, INF, -INF])

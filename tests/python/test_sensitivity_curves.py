@@ -13,6 +13,10 @@ from conftest import ROOT
 from designs_reference import reference
 from shaper_closed_form import ITEMS, impulses
 
+# The designs for one frequency, in enumeration order (SI, designed for a band, has no curve
+# per design frequency).
+FREQUENCY_DESIGNS = [name for name in ITEMS if name != "SI"]
+
 DETUNED = 1.147  # the rope at 1.9 m with the shaper designed for 2.5 m (DESIGN.md)
 
 
@@ -60,10 +64,10 @@ def undamped(tmp_path_factory):
 def test_csv_has_every_design_on_a_grid_through_one(undamped):
     out, stderr = undamped
     header, data, designs = read(out)
-    assert header == ["omega/omega_n"] + list(ITEMS), "every design, in enumeration order"
+    assert header == ["omega/omega_n"] + FREQUENCY_DESIGNS, "every design, in enumeration order"
     assert stderr == "", "nothing is refused at zeta = 0, V_tol = 5 %"
     np.testing.assert_array_equal(data[:, 0], np.arange(len(data)) / 500)
-    assert data[-1, 0] == 2.0 and list(designs) == list(ITEMS)
+    assert data[-1, 0] == 2.0 and list(designs) == FREQUENCY_DESIGNS
 
 
 def test_curves_are_the_independent_numpy_evaluation(undamped):
