@@ -7,8 +7,9 @@ rope-speed ramp, so the rope travels exactly 0.6 m): MotionProfile's hoist, whos
 l_dot_ref and l_ddot_ref drive the crane's l_dot and its derivative. Per design (ZV, ZVD, EI) three
 shapers: designed for 2.5 m, designed for 1.9 m, and tracking the crane's pendulum
 frequency f_pendulum = sqrt(g / l_rope) / (2 pi) (input f_n_in), the latter in the plain
-and in the Jacobian-weighted form. Reported per axis: the residual swing, the carts' final
-velocity and their final position error.
+and in the Jacobian-weighted form; and SI designed once for the band of the hoist's rope
+lengths, [f(2.5 m), f(1.9 m)] = [0.315, 0.362] Hz, with V_tol = 5 %. Reported per axis: the
+residual swing, the carts' final velocity and their final position error.
 
     .venv/bin/python examples/hoisting.py [--out target/paper]
 """
@@ -60,13 +61,20 @@ class Case:
 VARIANTS = ("fixed 2.5 m", "fixed 1.9 m", "tracking (plain)", "tracking (Jacobian)")
 
 
+BAND = "band 1.9-2.5 m"  # the SI case's variant
+V_TOL = 0.05
+
+
 def cases():
-    return [Case("none", "unshaped")] + [Case(d, v) for d in ("ZV", "ZVD", "EI") for v in VARIANTS]
+    tracked = [Case(d, v) for d in ("ZV", "ZVD", "EI") for v in VARIANTS]
+    return [Case("none", "unshaped")] + tracked + [Case("SI", BAND)]
 
 
 def shaper_parameters(case):
     p = {"shaper": SHAPER_ITEMS[case.design], "f_n": frequency(L_START)}
-    if case.variant == "fixed 1.9 m":
+    if case.variant == BAND:
+        p.update(f_low=frequency(L_START), f_high=frequency(L_END), V_tol=V_TOL)
+    elif case.variant == "fixed 1.9 m":
         p["f_n"] = frequency(L_END)
     elif case.variant.startswith("tracking"):
         p.update(
@@ -122,8 +130,13 @@ def record(case, profile, shaper, crane, stop_time):
     names = ("theta_x", "theta_y", "v_x", "v_y", "x", "y", "l_rope", "f_pendulum")
     c_out = [crane.vr[n] for n in names]
     # Every variant is judged from the end of the longest shaped reference: the profile
-    # plus the shaper designed for the longer rope (the slower mode, the longer delays).
-    window_start = T_START + profile.real("duration") + 0.5 * shaper_span(case) / frequency(L_START)
+    # plus the shaper designed for the longer rope (the slower mode, the longer delays);
+    # SI from the end of its own, designed for the band.
+    if case.design == "SI":
+        span = shaper.real("duration")
+    else:
+        span = 0.5 * shaper_span(case) / frequency(L_START)
+    window_start = T_START + profile.real("duration") + span
     n = int(round(stop_time / H))
     time = np.arange(n + 1) * H
     out = np.empty((n + 1, len(names)))
@@ -143,7 +156,7 @@ def record(case, profile, shaper, crane, stop_time):
 
 
 def shaper_span(case):
-    """The design's duration in half periods (ZV 1, ZVD and EI 2, none 0)."""
+    """The design's duration in half periods (ZV 1, ZVD and EI 2, none 0); not for SI."""
     return {"none": 0, "ZV": 1, "ZVD": 2, "EI": 2}[case.design]
 
 

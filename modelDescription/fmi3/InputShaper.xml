@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{279ec267-7a4e-12d1-fd64-4bf924acddd4}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{7eae07a8-99fa-2406-c172-7f3a2610f290}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -20,7 +20,7 @@
       <Item name="ZVDDD" value="5" description="ZVD with zero second and third derivatives: 5 impulses over 2 periods, the most robust of the ZV family."/>
       <Item name="EI" value="6" description="Extra-insensitive: 3 impulses over one period, V_tol residual at the design frequency, a wide V_tol band."/>
       <Item name="MZV" value="7" description="Modified ZV: 3 impulses over 3/4 period, no residual sway at the design mode, shorter than ZVD."/>
-      <Item name="SinghoseEI" value="8" description="Singhose&apos;s EI: 3 impulses over one period, V_tol at the design frequency; damped by curve fit, zeta &lt;= 0.3."/>
+      <Item name="SinghoseEI" value="8" description="Singhose&apos;s EI: 3 impulses over one period, V_tol at the design frequency; exact when damped, zeta &lt;= 0.3."/>
       <Item name="TwoHumpEI" value="9" description="Two-hump EI: 4 impulses over 1.5 periods, two V_tol humps, very wide band; V_tol 5 % if zeta &gt; 0 (&lt;= 0.3)."/>
       <Item name="ThreeHumpEI" value="10" description="Three-hump EI: 5 impulses over 2 periods, three V_tol humps, widest band; V_tol 5 % if zeta &gt; 0 (&lt;= 0.2)."/>
       <Item name="SI" value="11" description="Specified insensitivity: the shortest shaper with V &lt;= V_tol over the whole band [f_low, f_high], designed at initialization."/>

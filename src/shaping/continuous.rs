@@ -1,6 +1,7 @@
 //! Continuous-time shaper designs (Singer, Seering, Singhose): the modified ZV (MZV) and the
-//! one-, two- and three-hump extra-insensitive shapers, as closed forms at `zeta = 0` and
-//! Singhose's published curve fits for `zeta > 0`.
+//! one-, two- and three-hump extra-insensitive shapers, as closed forms at `zeta = 0` and,
+//! for `zeta > 0`, Singhose's published curve fits refined by Newton's method on each
+//! design's defining equations (`refine`), so that they are exact.
 //!
 //! Every design here returns its impulses with the times in damped periods
 //! `T_d = 1/(f_n sqrt(1 - zeta^2))`; `design::design` scales them to seconds. `zeta` and
@@ -15,6 +16,7 @@ use crate::math;
 use std::f64::consts::{FRAC_1_SQRT_2, PI, SQRT_2};
 
 use super::design::{damped_fraction, DesignError};
+use super::refine::{refine_fit, Feature, Place};
 use super::ImpulseSequence;
 use crate::validation::check;
 
@@ -24,8 +26,8 @@ const FIT_V_TOL: f64 = 0.05;
 const FIT_V_TOL_SLACK: f64 = 1e-12;
 
 const SINGHOSE_EI_ZETA: &str = "[0, 0.3] for SinghoseEI (the range of Singhose's fit)";
-const SINGHOSE_EI_V_TOL: &str = "[0.025, 0.3] for SinghoseEI with zeta > 0 (where Singhose's fit \
-     keeps V(omega_n) within 9 % of V_tol); any value in (0, 1) at zeta = 0";
+const SINGHOSE_EI_V_TOL: &str = "[0.001, 0.2] for SinghoseEI with zeta > 0 (where the exact \
+     damped design exists up to zeta = 0.3); any value in (0, 1) at zeta = 0";
 const TWO_HUMP_ZETA: &str = "[0, 0.3] for TwoHumpEI (the range of the published fit)";
 const TWO_HUMP_V_TOL: &str = "0.05 only for TwoHumpEI with zeta > 0 (the published fit is for \
      V_tol = 5 %); any value in (0, 1) at zeta = 0";
@@ -37,9 +39,9 @@ const THREE_HUMP_V_TOL: &str = "0.05 only for ThreeHumpEI with zeta > 0 (the pub
 const ZETA_MAX_EI: f64 = 0.3;
 /// Largest damping ratio of the ThreeHumpEI fit.
 const ZETA_MAX_THREE_HUMP: f64 = 0.2;
-/// `V_tol` range of the SinghoseEI fit for `zeta > 0`.
-const SINGHOSE_EI_V_TOL_MIN: f64 = 0.025;
-const SINGHOSE_EI_V_TOL_MAX: f64 = 0.3;
+/// `V_tol` range of the damped SinghoseEI (`zeta > 0`).
+const SINGHOSE_EI_V_TOL_MIN: f64 = 0.001;
+const SINGHOSE_EI_V_TOL_MAX: f64 = 0.2;
 
 /// MZV: impulses at 0, 3/8 and 3/4 `T_d`, amplitudes proportional to `[a, c K, a K^2]` with
 /// `a = 1 - 1/sqrt(2)`, `c = sqrt(2) - 1`, `K = exp(-0.75 zeta pi/sqrt(1 - zeta^2))`.
@@ -55,10 +57,11 @@ pub(super) fn mzv(zeta: f64) -> ImpulseSequence {
 /// One-hump EI after Singhose: `V(omega_n) = V_tol` and two notches beside it.
 ///
 /// `zeta = 0`: `[(1 + V)/4, (1 - V)/2, (1 + V)/4]` at 0, 1/2, 1 `T_d` (the z-domain EI at
-/// `zeta = 0`). `zeta` in (0, 0.3]: Singhose's fit, which holds `V(omega_n)` within 8.7 % of
-/// `V_tol` over the allowed `V_tol` in [0.025, 0.3] (measured; 4.0 % at `V_tol = 5 %`, worst
-/// at `zeta = 0.3`); below 0.025 it drifts off (13 % at 0.02, 50 % at 0.01), above 0.3 too
-/// (14 % at 0.32, a negative impulse at 0.4), so those are refused for `zeta > 0`.
+/// `zeta = 0`). `zeta` in (0, 0.3]: the exact design (`V(omega_n) = V_tol`, a maximum there,
+/// and two zeros), from Singhose's fit (which alone misses `V_tol` by up to 8.7 %) by
+/// Newton's method. It exists with positive impulses for `V_tol` up to about 0.21 at
+/// `zeta = 0.3` (at 0.3 the solution ends at `zeta` = 0.236), so `V_tol` is allowed in
+/// [0.001, 0.2] for `zeta > 0`.
 pub(super) fn singhose_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, DesignError> {
     check("zeta", zeta, SINGHOSE_EI_ZETA, |z| z <= ZETA_MAX_EI)?;
     let v = v_tol;
@@ -69,11 +72,12 @@ pub(super) fn singhose_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, Desi
     check("V_tol", v, SINGHOSE_EI_V_TOL, |v| {
         (SINGHOSE_EI_V_TOL_MIN..=SINGHOSE_EI_V_TOL_MAX).contains(&v)
     })?;
-    Ok(singhose_ei_fit(zeta, v))
+    let fit = |z| singhose_ei_fit(z, v);
+    Ok(refine_fit(fit, zeta, v, Feature::Hump(Place::Design), 1).unwrap_or_else(|| fit(zeta)))
 }
 
 /// Singhose's damped EI fit, unchecked (`zeta` > 0), times in damped periods.
-fn singhose_ei_fit(zeta: f64, v_tol: f64) -> ImpulseSequence {
+pub(super) fn singhose_ei_fit(zeta: f64, v_tol: f64) -> ImpulseSequence {
     let (z, v) = (zeta, v_tol);
     let a1 = 0.24968
         + 0.24961 * v
@@ -93,8 +97,9 @@ fn singhose_ei_fit(zeta: f64, v_tol: f64) -> ImpulseSequence {
 ///
 /// `zeta = 0` (any `V_tol`): `X = (V^2 (sqrt(1 - V^2) + 1))^(1/3)`,
 /// `A1 = A4 = (3 X^2 + 2 X + 3 V^2)/(16 X)`, `A2 = A3 = 1/2 - A1` at 0, 1/2, 1, 3/2 `T_d`.
-/// `zeta` in (0, 0.3]: the published fit for `V_tol = 5 %` only, which leaves
-/// `V(omega_n)` between 0.0002 and 0.0124 (measured; 0.0036 as `zeta -> 0`, 0.0124 at 0.3).
+/// `zeta` in (0, 0.3], `V_tol = 5 %` only: the exact design (a zero at `omega_n`, humps of
+/// `V_tol` beside it and a zero beyond each), from the published fit (which alone leaves
+/// `V(omega_n)` up to 0.0124) by Newton's method.
 pub(super) fn two_hump_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, DesignError> {
     check("zeta", zeta, TWO_HUMP_ZETA, |z| z <= ZETA_MAX_EI)?;
     let v = v_tol;
@@ -105,7 +110,14 @@ pub(super) fn two_hump_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, Desi
         return Ok(normalized(&[a1, a2, a2, a1], &[0.0, 0.5, 1.0, 1.5]));
     }
     check_fit_v_tol(v, TWO_HUMP_V_TOL)?;
-    let z = zeta;
+    Ok(
+        refine_fit(two_hump_ei_fit, zeta, v, Feature::Zero(Place::Design), 2)
+            .unwrap_or_else(|| two_hump_ei_fit(zeta)),
+    )
+}
+
+/// The published damped two-hump EI fit (`V_tol = 5 %`), unchecked, times in damped periods.
+fn two_hump_ei_fit(z: f64) -> ImpulseSequence {
     let a1 = poly(z, &[0.16054, 0.76699, 2.26560, -1.22750]);
     let a2 = poly(z, &[0.33911, 0.45081, -2.58080, 1.73650]);
     let a3 = poly(z, &[0.34089, -0.61533, -0.68765, 0.42261]);
@@ -115,15 +127,16 @@ pub(super) fn two_hump_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, Desi
         poly(z, &[0.99748, 0.18382, -1.58270, 8.17120]),
         poly(z, &[1.49920, -0.09297, -0.28338, 1.85710]),
     ];
-    Ok(normalized(&[a1, a2, a3, 1.0 - a1 - a2 - a3], &times))
+    normalized(&[a1, a2, a3, 1.0 - a1 - a2 - a3], &times)
 }
 
 /// Three-hump EI: `V(omega_n) = V_tol` and two more humps of height `V_tol` beside it.
 ///
 /// `zeta = 0` (any `V_tol`): `A1 = A5 = (1 + 3 V + 2 sqrt(2 V (V + 1)))/16`,
 /// `A2 = A4 = (1 - V)/4`, `A3 = 1 - 2 (A1 + A2)` at 0, 1/2, 1, 3/2, 2 `T_d`.
-/// `zeta` in (0, 0.2]: the published fit for `V_tol = 5 %` only, which leaves
-/// `V(omega_n)` between 0.0420 and 0.0505 (measured; 0.0505 as `zeta -> 0`, 0.0420 at 0.2).
+/// `zeta` in (0, 0.2], `V_tol = 5 %` only: the exact design (`V_tol` at `omega_n` and at a
+/// hump on each side, a zero between and beyond), from the published fit (which alone gives
+/// `V(omega_n)` of 0.042 to 0.0505) by Newton's method.
 pub(super) fn three_hump_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, DesignError> {
     check("zeta", zeta, THREE_HUMP_ZETA, |z| z <= ZETA_MAX_THREE_HUMP)?;
     let v = v_tol;
@@ -137,7 +150,15 @@ pub(super) fn three_hump_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, De
         ));
     }
     check_fit_v_tol(v, THREE_HUMP_V_TOL)?;
-    let z = zeta;
+    Ok(
+        refine_fit(three_hump_ei_fit, zeta, v, Feature::Hump(Place::Design), 3)
+            .unwrap_or_else(|| three_hump_ei_fit(zeta)),
+    )
+}
+
+/// The published damped three-hump EI fit (`V_tol = 5 %`), unchecked, times in damped
+/// periods.
+fn three_hump_ei_fit(z: f64) -> ImpulseSequence {
     let a = [
         poly(z, &[0.11275, 0.76632, 3.29160, -1.44380]),
         poly(z, &[0.23698, 0.61164, -2.57850, 4.85220]),
@@ -152,7 +173,7 @@ pub(super) fn three_hump_ei(zeta: f64, v_tol: f64) -> Result<ImpulseSequence, De
         poly(z, &[1.99960, -0.28231, 0.61536, 5.40450]),
     ];
     let a5 = 1.0 - a.iter().sum::<f64>();
-    Ok(normalized(&[a[0], a[1], a[2], a[3], a5], &times))
+    normalized(&[a[0], a[1], a[2], a[3], a5], &times)
 }
 
 /// The multi-hump fits exist for `V_tol = 5 %` only.
@@ -297,72 +318,6 @@ mod tests {
     }
 
     #[test]
-    fn singhose_ei_fit_holds_v_tol_within_nine_percent() {
-        // Measured: |V(omega_n)/V_tol - 1| <= 8.7 % over zeta in (0, 0.3] and the allowed
-        // V_tol in [0.025, 0.3] (worst at V_tol = 0.3, zeta = 0.3), 4.0 % at V_tol = 5 %.
-        let mut worst: f64 = 0.0;
-        for i in 5..=60 {
-            let v_tol = f64::from(i) / 200.0;
-            for zeta in damping_grid(0.3, 60) {
-                let v = v_at(&shaper(ShaperKind::SinghoseEi, zeta, v_tol), 1.0, zeta);
-                worst = worst.max((v / v_tol - 1.0).abs());
-            }
-        }
-        assert!(worst < 0.087 + 1e-3 && worst > 0.08, "worst {worst}");
-        for zeta in damping_grid(0.3, 60) {
-            let v = v_at(&shaper(ShaperKind::SinghoseEi, zeta, 0.05), 1.0, zeta);
-            assert!((v / 0.05 - 1.0).abs() < 0.041, "zeta {zeta}: {v}");
-        }
-    }
-
-    #[test]
-    fn singhose_ei_fit_drifts_outside_the_allowed_tolerances() {
-        // Why V_tol is limited to [0.025, 0.3] for zeta > 0: evaluated past the check, the fit
-        // misses V_tol by 13 % at V_tol = 0.02 and by 14 % at 0.32 (both at zeta = 0.3), and at
-        // 0.4 its middle impulse is negative. (Times in periods: T_d = 1 s.)
-        let zeta = 0.3;
-        let omega_n = 2.0 * PI / damped_fraction(zeta);
-        let miss = |v_tol: f64| {
-            let v = residual_vibration(&singhose_ei_fit(zeta, v_tol), omega_n, zeta);
-            (v / v_tol - 1.0).abs()
-        };
-        assert!(
-            miss(0.02) > 0.12 && miss(0.32) > 0.12,
-            "{} {}",
-            miss(0.02),
-            miss(0.32)
-        );
-        assert!(singhose_ei_fit(zeta, 0.4)
-            .amplitudes
-            .iter()
-            .any(|&a| a < 0.0));
-    }
-
-    #[test]
-    fn two_hump_ei_fit_nearly_cancels_the_mode() {
-        // The design promises V(omega_n) = 0; the published fit (V_tol = 5 %) leaves between
-        // 0.0002 and 0.0124 over zeta in (0, 0.3] (measured: 0.0036 near 0, 0.0124 at 0.3).
-        let v: Vec<f64> = damping_grid(0.3, 300)
-            .map(|zeta| v_at(&shaper(ShaperKind::TwoHumpEi, zeta, 0.05), 1.0, zeta))
-            .collect();
-        let max = v.iter().copied().fold(0.0, f64::max);
-        assert!(max < 0.0125 && max > 0.012, "max {max}");
-        assert!((v[0] - 0.0036).abs() < 5e-4, "near zeta = 0: {}", v[0]);
-    }
-
-    #[test]
-    fn three_hump_ei_fit_holds_v_tol_at_the_design_frequency() {
-        // The design promises V(omega_n) = V_tol = 5 %; the published fit gives 0.042 to
-        // 0.0506 over zeta in (0, 0.2] (measured: 0.0505 near 0, 0.0420 at 0.2).
-        for zeta in damping_grid(0.2, 200) {
-            let v = v_at(&shaper(ShaperKind::ThreeHumpEi, zeta, 0.05), 1.0, zeta);
-            assert!((0.0419..0.0506).contains(&v), "zeta {zeta}: {v}");
-        }
-        let end = v_at(&shaper(ShaperKind::ThreeHumpEi, 0.2, 0.05), 1.0, 0.2);
-        assert!((end - 0.042).abs() < 1e-3, "{end}");
-    }
-
-    #[test]
     fn every_design_is_proper_over_its_allowed_range() {
         // Positive amplitudes summing to one, ascending times from 0, duration under the
         // overflow guard: at zeta = 0 for V_tol across (0, 1), and over each fit's range.
@@ -381,8 +336,7 @@ mod tests {
         }
         for zeta in damping_grid(0.3, 120) {
             assert_proper(&shaper(ShaperKind::TwoHumpEi, zeta, 0.05), F_N, zeta);
-            for i in 1..=12 {
-                let v_tol = f64::from(i) / 40.0;
+            for v_tol in [0.001, 0.01, 0.025, 0.05, 0.1, 0.15, 0.2] {
                 assert_proper(&shaper(ShaperKind::SinghoseEi, zeta, v_tol), F_N, zeta);
             }
         }
@@ -440,19 +394,121 @@ mod tests {
 
     #[test]
     fn singhose_ei_refuses_tolerances_its_fit_misses() {
-        for v_tol in [0.01, 0.024, 0.301, 0.5] {
+        for v_tol in [0.0009, 0.201, 0.5] {
             assert_refused(ShaperKind::SinghoseEi, 0.1, v_tol, "V_tol", v_tol);
             assert!(design(ShaperKind::SinghoseEi, F_N, 0.0, v_tol).is_ok());
         }
-        for v_tol in [0.025, 0.3] {
+        for v_tol in [0.001, 0.2] {
             assert!(design(ShaperKind::SinghoseEi, F_N, 0.1, v_tol).is_ok());
         }
         let allowed = design(ShaperKind::SinghoseEi, F_N, 0.1, 0.5)
             .unwrap_err()
             .allowed;
         assert!(
-            allowed.starts_with("[0.025, 0.3] for SinghoseEI"),
+            allowed.starts_with("[0.001, 0.2] for SinghoseEI"),
             "{allowed}"
         );
+    }
+
+    #[test]
+    fn above_the_allowed_tolerance_the_exact_damped_ei_ends() {
+        // Why V_tol is limited to 0.2 for zeta > 0: at V_tol = 0.3 the exact design stops
+        // existing near zeta = 0.236 (Newton's method and the continuation find none at 0.3),
+        // at 0.2 it is there up to zeta = 0.3.
+        let fit = |v: f64| move |z| singhose_ei_fit(z, v);
+        let refined = |z, v| refine_fit(fit(v), z, v, Feature::Hump(Place::Design), 1);
+        assert!(refined(0.3, 0.3).is_none());
+        assert!(refined(0.23, 0.3).is_some());
+        assert!(refined(0.3, 0.2).is_some());
+    }
+
+    /// The extrema of V over `omega/omega_n` in [0.3, 2.2]: (ratio, V, is a maximum).
+    fn extrema(s: &ImpulseSequence, zeta: f64) -> Vec<(f64, f64, bool)> {
+        let step = 1e-4;
+        let v = |r: f64| v_at(s, r, zeta);
+        (1..19_000)
+            .map(|i| 0.3 + i as f64 * step)
+            .filter_map(|r| {
+                let (a, b, c) = (v(r - step), v(r), v(r + step));
+                let max = b > a && b > c;
+                (max || (b < a && b < c)).then_some((r, b, max))
+            })
+            .collect()
+    }
+
+    /// The smallest value of `f` within 1e-4 of `r`, by golden-section search.
+    fn local_min(f: impl Fn(f64) -> f64, r: f64) -> f64 {
+        let (mut a, mut b) = (r - 1e-4, r + 1e-4);
+        let g = (5f64.sqrt() - 1.0) / 2.0;
+        for _ in 0..80 {
+            let (c, d) = (b - g * (b - a), a + g * (b - a));
+            if f(c) < f(d) {
+                b = d;
+            } else {
+                a = c;
+            }
+        }
+        f(0.5 * (a + b))
+    }
+
+    #[test]
+    fn damped_fits_are_refined_to_their_defining_equations() {
+        // Over each fit's damping range the refined designs put V(omega_n) at V_tol (EI,
+        // three-hump) or 0 (two-hump) to 1e-10, and every side hump at V_tol and every
+        // notch at 0 to 1e-9 (each found by a scan and a golden-section search here).
+        let cases: [(ShaperKind, f64, &[f64]); 3] = [
+            (ShaperKind::SinghoseEi, ZETA_MAX_EI, &[0.001, 0.05, 0.2]),
+            (ShaperKind::TwoHumpEi, ZETA_MAX_EI, &[FIT_V_TOL]),
+            (ShaperKind::ThreeHumpEi, ZETA_MAX_THREE_HUMP, &[FIT_V_TOL]),
+        ];
+        for (kind, zeta_max, v_tols) in cases {
+            for &v_tol in v_tols {
+                for i in 1..=10 {
+                    let zeta = zeta_max * f64::from(i) / 10.0;
+                    let s = shaper(kind, zeta, v_tol);
+                    let at_design = v_at(&s, 1.0, zeta);
+                    let expected = if kind == ShaperKind::TwoHumpEi {
+                        0.0
+                    } else {
+                        v_tol
+                    };
+                    assert!(
+                        (at_design - expected).abs() < 1e-10,
+                        "{kind:?} {zeta} {v_tol}: {at_design}"
+                    );
+                    for (r, _, max) in extrema(&s, zeta) {
+                        if (r - 1.0).abs() > 0.01 && (0.45..=1.55).contains(&r) {
+                            let (v, target) = if max {
+                                (-local_min(|r| -v_at(&s, r, zeta), r), v_tol)
+                            } else {
+                                (local_min(|r| v_at(&s, r, zeta), r), 0.0)
+                            };
+                            assert!((v - target).abs() < 1e-9, "{kind:?} {zeta}: V({r}) = {v}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn refined_designs_meet_the_closed_forms_as_zeta_vanishes() {
+        // No jump between zeta = 0 (closed form) and zeta > 0 (refined fit).
+        for kind in [
+            ShaperKind::SinghoseEi,
+            ShaperKind::TwoHumpEi,
+            ShaperKind::ThreeHumpEi,
+        ] {
+            let (undamped, damped) = (shaper(kind, 0.0, FIT_V_TOL), shaper(kind, 1e-9, FIT_V_TOL));
+            for (a, b) in undamped.amplitudes.iter().zip(&damped.amplitudes) {
+                assert!((a - b).abs() < 1e-7, "{kind:?} {undamped:?} {damped:?}");
+            }
+            for (a, b) in undamped.times.iter().zip(&damped.times) {
+                assert!(
+                    (a - b).abs() < 1e-7 * F_N.recip(),
+                    "{kind:?} {undamped:?} {damped:?}"
+                );
+            }
+        }
     }
 }

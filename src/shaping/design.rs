@@ -41,7 +41,8 @@ pub enum ShaperKind {
     Ei,
     /// Modified ZV: three impulses over 3/4 of a period, zero residual at the design mode.
     Mzv,
-    /// Singhose's one-hump EI, continuous time: three impulses, curve fit for `zeta > 0`.
+    /// Singhose's one-hump EI, continuous time: three impulses, exact for `zeta > 0` (the
+    /// curve fit refined by Newton's method).
     SinghoseEi,
     /// Two-hump EI: four impulses, zero residual at the design frequency between two humps.
     TwoHumpEi,
@@ -103,7 +104,7 @@ impl ShaperKind {
                 "Modified ZV: 3 impulses over 3/4 period, no residual sway at the design mode, shorter than ZVD."
             }
             ShaperKind::SinghoseEi => {
-                "Singhose's EI: 3 impulses over one period, V_tol at the design frequency; damped by curve fit, zeta <= 0.3."
+                "Singhose's EI: 3 impulses over one period, V_tol at the design frequency; exact when damped, zeta <= 0.3."
             }
             ShaperKind::TwoHumpEi => {
                 "Two-hump EI: 4 impulses over 1.5 periods, two V_tol humps, very wide band; V_tol 5 % if zeta > 0 (<= 0.3)."

@@ -9,6 +9,7 @@ pub mod history;
 pub mod impulses;
 pub mod modes;
 pub mod phase_clock;
+mod refine;
 pub mod sensitivity;
 pub mod tracking;
 

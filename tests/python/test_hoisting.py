@@ -70,6 +70,25 @@ def test_fixed_designs_and_the_unshaped_move_end_at_rest_at_the_target(runs):
             assert abs(m["position_error"]) <= 40.0 * HOLD_VELOCITY_ERROR, case
 
 
+@pytest.mark.parametrize("axis", [0, 1])
+def test_the_band_si_keeps_the_swing_below_v_tol_of_the_unshaped_move(runs, axis):
+    # SI for [f(2.5 m), f(1.9 m)] holds V <= 5 % at every rope length of the hoist, so the
+    # swing excited before, during and after it stays below 5 % of the unshaped swing
+    # (measured 1.9 % and 3.4 %), with fixed delays: the carts end at rest on target.
+    si = runs[Case("SI", hoisting.BAND)].metrics(axis)
+    unshaped = runs[Case("none", "unshaped")].metrics(axis)
+    assert si["residual"] <= hoisting.V_TOL * unshaped["residual"]
+    assert abs(si["final_velocity"]) <= HOLD_VELOCITY_ERROR
+    assert abs(si["position_error"]) <= 40.0 * HOLD_VELOCITY_ERROR
+
+
+def test_the_band_si_is_shorter_than_zvd(runs):
+    # Its reference ends 0.73 s before ZVD's (2.44 s against one period at 2.5 m, 3.17 s).
+    si = runs[Case("SI", hoisting.BAND)].window_start
+    zvd = runs[Case("ZVD", "fixed 2.5 m")].window_start
+    assert si < zvd - 0.5
+
+
 def test_the_rope_ends_at_1_9_m(runs):
     # The rope speed, 0.2 m/s for 3 s with blends centred on the ends, moves the rope 0.6 m.
     for run in runs.values():

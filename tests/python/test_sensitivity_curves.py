@@ -131,6 +131,10 @@ def test_designs_refused_at_the_damping_are_left_out_with_a_note(tmp_path):
     header, data, _ = read(tmp_path)
     assert "ThreeHumpEI" not in header and "TwoHumpEI" in header
     assert "ThreeHumpEI left out: zeta = 0.25" in stderr and "[0, 0.2]" in stderr
-    np.testing.assert_allclose(data[:, header.index("TwoHumpEI")], v_numpy("TwoHumpEI", data[:, 0], 0.25),
-                               rtol=0, atol=1e-12)
+    # The damped two-hump EI is the published fit made exact: V(omega_n) = 0 (the fit alone
+    # leaves 0.009 at zeta = 0.25), and its curve stays within 0.03 of the fit's.
+    curve = data[:, header.index("TwoHumpEI")]
+    assert curve[np.isclose(data[:, 0], 1.0)][0] < 1e-9
+    assert v_numpy("TwoHumpEI", [1.0], 0.25)[0] > 0.008
+    np.testing.assert_allclose(curve, v_numpy("TwoHumpEI", data[:, 0], 0.25), rtol=0, atol=0.03)
     assert (tmp_path / "sensitivity.png").is_file()
