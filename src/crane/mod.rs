@@ -13,6 +13,7 @@ pub mod kinematics;
 mod model;
 mod outputs;
 mod params;
+pub mod rigging;
 mod rope;
 mod solver;
 mod state;
