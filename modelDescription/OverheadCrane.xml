@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{a2302368-1861-334b-5f68-08ab2f071b36}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{95d1efdb-5d3b-6bd1-c715-ecd4449056b5}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -163,13 +163,13 @@
     <ScalarVariable name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y) (+ l_rigging sin(phi_x) cos(phi_y) with rigging)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y) (+ l_rigging sin(phi_y) with rigging)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y), below the suspension point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y) (- l_rigging cos(phi_x) cos(phi_y) with rigging), below the suspension point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="F_x" valueReference="36" description="Drive force on the girder: after saturation (position, force mode) or the force that realises a_x (kinematic mode)" causality="output" variability="continuous" initial="calculated">
@@ -196,7 +196,7 @@
     <ScalarVariable name="f_pendulum" valueReference="43" description="Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <ScalarVariable name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest, m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest ((m_hook + m) g with rigging), m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="mode_item" valueReference="45" description="mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it" causality="parameter" variability="fixed" initial="exact">
@@ -204,6 +204,24 @@
     </ScalarVariable>
     <ScalarVariable name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_hook" valueReference="47" description="Hook block mass (&gt;= 0; &gt; 0 with rigging): a point mass at the end of the hoist rope. Without rigging it adds to the payload" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_rigging" valueReference="48" description="Rigging length from the hook to the payload, in [0, l_max]; 0 (default): the payload hangs on the rope (one mode), &gt; 0: hook and payload form a double pendulum (two modes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_x" valueReference="49" description="Rigging angle in the x-z plane (theta_x without rigging)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi_y" valueReference="50" description="Rigging angle out of the x-z plane (theta_y without rigging)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_mode1" valueReference="51" description="Lower small-swing mode frequency at the current rope length, the carts held (f_pendulum without rigging), for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_mode2" valueReference="52" description="Higher small-swing mode frequency at the current rope length, the carts held (0 without rigging)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Hz"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -225,6 +243,10 @@
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies="20 21 22 23 24 25 40"/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -244,6 +266,10 @@
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{aadaecb0-7cb8-7789-9e64-f083d379c67f}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{47d8d3bf-f23a-c6a2-fcdf-efada2da192b}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -72,7 +72,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="47" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="53" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="mode" valueReference="0" description="Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)" causality="parameter" variability="fixed" initial="exact" declaredType="DriveMode" start="1"/>
     <Float64 name="M_x" valueReference="1" description="Mass moving along x (girder), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="10000"/>
     <Float64 name="M_y" valueReference="2" description="Mass moving along y (trolley), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="2000"/>
@@ -106,9 +106,9 @@
     <Float64 name="theta_y" valueReference="30" description="Rope angle out of the x-z plane" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
     <Float64 name="omega_x" valueReference="31" description="Rate of the rope angle theta_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
     <Float64 name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
-    <Float64 name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
-    <Float64 name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
-    <Float64 name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y), below the suspension point" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y) (+ l_rigging sin(phi_x) cos(phi_y) with rigging)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y) (+ l_rigging sin(phi_y) with rigging)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y) (- l_rigging cos(phi_x) cos(phi_y) with rigging), below the suspension point" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="F_x" valueReference="36" description="Drive force on the girder: after saturation (position, force mode) or the force that realises a_x (kinematic mode)" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="F_y" valueReference="37" description="Drive force on the trolley: after saturation (position, force mode) or the force that realises a_y (kinematic mode)" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
     <Float64 name="E" valueReference="38" description="Total mechanical energy T + V, zero potential at the suspension height; the winch adds -T_rope l_dot to dE/dt" causality="output" variability="continuous" initial="calculated" declaredType="J"/>
@@ -117,9 +117,15 @@
     <Float64 name="l_max" valueReference="41" description="Longest rope hoisting may reach (&gt;= l); a step that would go beyond it is refused" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="20"/>
     <Float64 name="l_rope" valueReference="42" description="Current rope length" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="f_pendulum" valueReference="43" description="Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
-    <Float64 name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest, m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
+    <Float64 name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest ((m_hook + m) g with rigging), m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
     <Int32 name="mode_item" valueReference="45" description="mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
     <Int32 name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Float64 name="m_hook" valueReference="47" description="Hook block mass (&gt;= 0; &gt; 0 with rigging): a point mass at the end of the hoist rope. Without rigging it adds to the payload" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="0"/>
+    <Float64 name="l_rigging" valueReference="48" description="Rigging length from the hook to the payload, in [0, l_max]; 0 (default): the payload hangs on the rope (one mode), &gt; 0: hook and payload form a double pendulum (two modes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="0"/>
+    <Float64 name="phi_x" valueReference="49" description="Rigging angle in the x-z plane (theta_x without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
+    <Float64 name="phi_y" valueReference="50" description="Rigging angle out of the x-z plane (theta_y without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
+    <Float64 name="f_mode1" valueReference="51" description="Lower small-swing mode frequency at the current rope length, the carts held (f_pendulum without rigging), for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
+    <Float64 name="f_mode2" valueReference="52" description="Higher small-swing mode frequency at the current rope length, the carts held (0 without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="25" dependencies=""/>
@@ -139,6 +145,10 @@
     <Output valueReference="42" dependencies=""/>
     <Output valueReference="43" dependencies=""/>
     <Output valueReference="44" dependencies="19 20 21 22 23 24 39"/>
+    <Output valueReference="49" dependencies=""/>
+    <Output valueReference="50" dependencies=""/>
+    <Output valueReference="51" dependencies=""/>
+    <Output valueReference="52" dependencies=""/>
     <InitialUnknown valueReference="25"/>
     <InitialUnknown valueReference="26"/>
     <InitialUnknown valueReference="27"/>
@@ -156,5 +166,9 @@
     <InitialUnknown valueReference="42"/>
     <InitialUnknown valueReference="43"/>
     <InitialUnknown valueReference="44"/>
+    <InitialUnknown valueReference="49"/>
+    <InitialUnknown valueReference="50"/>
+    <InitialUnknown valueReference="51"/>
+    <InitialUnknown valueReference="52"/>
   </ModelStructure>
 </fmiModelDescription>

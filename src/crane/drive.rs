@@ -107,15 +107,31 @@ pub fn accelerations(
     s: &State,
     u: &InputValues,
 ) -> Option<Accelerations> {
+    match drive_forces(p, mode, [s[0], s[1]], [s[4], s[5]], u) {
+        Some(f) => eom.with_forces(f),
+        None => eom.with_cart_accelerations([u.a_x, u.a_y]),
+    }
+}
+
+/// The drive forces of crane `p` in `mode` with the carts at `position` moving at
+/// `velocity` under inputs `u`, saturated at `f_max`; `None` in kinematic mode, where the
+/// carts' accelerations are given instead.
+pub fn drive_forces(
+    p: &CraneParams,
+    mode: DriveMode,
+    position: [f64; 2],
+    velocity: [f64; 2],
+    u: &InputValues,
+) -> Option<[f64; 2]> {
     let limit = p.force_limit();
     let saturate = |f: f64| f.clamp(-limit, limit);
     match mode {
-        DriveMode::Position => eom.with_forces([
-            saturate(p.k_p_x * (u.x_ref - s[0]) - p.k_d_x * s[4]),
-            saturate(p.k_p_y * (u.y_ref - s[1]) - p.k_d_y * s[5]),
+        DriveMode::Position => Some([
+            saturate(p.k_p_x * (u.x_ref - position[0]) - p.k_d_x * velocity[0]),
+            saturate(p.k_p_y * (u.y_ref - position[1]) - p.k_d_y * velocity[1]),
         ]),
-        DriveMode::Force => eom.with_forces([saturate(u.f_x), saturate(u.f_y)]),
-        DriveMode::Kinematic => eom.with_cart_accelerations([u.a_x, u.a_y]),
+        DriveMode::Force => Some([saturate(u.f_x), saturate(u.f_y)]),
+        DriveMode::Kinematic => None,
     }
 }
 

@@ -6,14 +6,17 @@ use super::error::CraneError;
 use super::kinematics::momentum;
 use super::outputs::Outputs;
 use super::params::CraneParams;
+use super::rigging::{self, Rigging, TwoModeEquations, TwoModeState};
 use super::rope::Rope;
 use super::solver::{Integrator, Solver};
 use super::state::State;
 use crate::validation::{finite, RangeError};
 
 /// Length of [`Crane::state_vector`]: time, the 8 state values, the carried step size,
-/// the rope length.
+/// the rope length (and, with rigging, [`RIGGING_STATE_LEN`] more).
 pub const STATE_VECTOR_LEN: usize = 11;
+/// The rigging's part of the state: `[phi_x, phi_y, phi_x', phi_y']`.
+pub const RIGGING_STATE_LEN: usize = 4;
 
 /// The two-axis overhead crane, advanced one communication step at a time.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,6 +32,10 @@ pub struct Crane {
     /// The adaptive integrator's next step size; 0 when there is none yet.
     step: f64,
     rhs_evaluations: u64,
+    /// The hook and rigging below the hoist rope, if any (the two-mode plant), and the
+    /// rigging's angles and rates `[phi_x, phi_y, phi_x', phi_y']`.
+    rigging: Option<Rigging>,
+    swing: [f64; RIGGING_STATE_LEN],
 }
 
 impl Crane {
@@ -55,7 +62,33 @@ impl Crane {
             time: start_time,
             step: 0.0,
             rhs_evaluations: 0,
+            rigging: None,
+            swing: [p.theta_x_0, p.theta_y_0, 0.0, 0.0],
         })
+    }
+
+    /// The same crane with a hook of `rigging.m_hook` at the end of the hoist rope and the
+    /// payload on `rigging.l_rigging` of rigging below it (the two-mode plant of
+    /// [`rigging`](super::rigging)); the rigging starts in line with the rope, at rest.
+    pub fn with_rigging(self, rigging: Rigging) -> Self {
+        Self {
+            rigging: Some(rigging),
+            ..self
+        }
+    }
+
+    /// The hook and rigging, if any.
+    pub fn rigging(&self) -> Option<&Rigging> {
+        self.rigging.as_ref()
+    }
+
+    /// The rigging's angles and rates `[phi_x, phi_y, phi_x', phi_y']` (the rope's, where
+    /// there is no rigging: the payload hangs on the rope).
+    pub fn rigging_swing(&self) -> [f64; RIGGING_STATE_LEN] {
+        match self.rigging {
+            Some(_) => self.swing,
+            None => [self.state[2], self.state[3], self.state[6], self.state[7]],
+        }
     }
 
     /// The parameters.
@@ -106,51 +139,124 @@ impl Crane {
             self.derivative(&Rope::during_step(l0, inputs, dt), s, &inputs.at(dt))
         };
         let step = Some(self.step).filter(|s| *s > 0.0);
-        let outcome = self.integrator.integrate(rhs, t0, &self.state, h, step)?;
-        self.state = outcome.state;
+        let (next_step, evaluations) = match self.rigging {
+            None => {
+                let outcome = self.integrator.integrate(rhs, t0, &self.state, h, step)?;
+                self.state = outcome.state;
+                (outcome.next_step, outcome.rhs_evaluations)
+            }
+            Some(rigging) => {
+                let rhs = |t: f64, s: &TwoModeState| {
+                    let dt = t - t0;
+                    let rope = Rope::during_step(l0, inputs, dt);
+                    self.two_mode_derivative(&rigging, &rope, s, &inputs.at(dt))
+                };
+                let start = self.two_mode_state();
+                let outcome = self.integrator.integrate(rhs, t0, &start, h, step)?;
+                self.set_two_mode_state(&outcome.state);
+                (outcome.next_step, outcome.rhs_evaluations)
+            }
+        };
         self.rope = Rope::during_step(l0, inputs, h).length;
         self.time = t0 + h;
-        self.step = outcome.next_step.unwrap_or(0.0);
-        self.rhs_evaluations += outcome.rhs_evaluations;
+        self.step = next_step.unwrap_or(0.0);
+        self.rhs_evaluations += evaluations;
         Ok(())
+    }
+
+    /// The two-mode state `[x, y, theta, phi, rates]` from the rope's state and the swing.
+    fn two_mode_state(&self) -> TwoModeState {
+        let (s, w) = (&self.state, &self.swing);
+        [
+            s[0], s[1], s[2], s[3], w[0], w[1], s[4], s[5], s[6], s[7], w[2], w[3],
+        ]
+    }
+
+    /// Split a two-mode state into the rope's state and the swing.
+    fn set_two_mode_state(&mut self, s: &TwoModeState) {
+        self.state = [s[0], s[1], s[2], s[3], s[6], s[7], s[8], s[9]];
+        self.swing = [s[4], s[5], s[10], s[11]];
+    }
+
+    /// `d/dt [q, q']` of the two-mode plant (NaN where its equations are singular).
+    fn two_mode_derivative(
+        &self,
+        rigging: &Rigging,
+        rope: &Rope,
+        s: &TwoModeState,
+        u: &InputValues,
+    ) -> TwoModeState {
+        let eom = TwoModeEquations::at(&self.params, rigging, rope, s);
+        let q_dd = rigging::accelerations(&self.params, self.mode, &eom, s, u)
+            .map_or([f64::NAN; 6], |(q_dd, _)| q_dd);
+        let mut rates = [0.0; 12];
+        rates[..6].copy_from_slice(&s[6..]);
+        rates[6..].copy_from_slice(&q_dd);
+        rates
     }
 
     /// The outputs at the current time, with the inputs' current values and slopes (the
     /// slope of `l_dot` is the rope's acceleration).
     pub fn outputs(&self, inputs: &DriveInputs) -> Outputs {
         let rope = Rope::during_step(self.rope, inputs, 0.0);
-        Outputs::evaluate(&self.params, self.mode, &rope, &self.state, &inputs.value)
+        match &self.rigging {
+            None => Outputs::evaluate(&self.params, self.mode, &rope, &self.state, &inputs.value),
+            Some(rigging) => Outputs::two_mode(
+                &self.params,
+                rigging,
+                self.mode,
+                &rope,
+                &self.two_mode_state(),
+                &inputs.value,
+            ),
+        }
     }
 
     /// The conserved (with zero drive force, also while hoisting) cart momenta
     /// `[M_x x' + m x_p', M_y y' + m y_p']` \[kg m/s\] at the rope speed of `inputs`; see
     /// [`kinematics::momentum`](super::kinematics::momentum).
     pub fn momentum(&self, inputs: &DriveInputs) -> [f64; 2] {
-        momentum(
-            &self.params,
-            &Rope::during_step(self.rope, inputs, 0.0),
-            &self.state,
-        )
+        let rope = Rope::during_step(self.rope, inputs, 0.0);
+        match &self.rigging {
+            None => momentum(&self.params, &rope, &self.state),
+            Some(rigging) => {
+                rigging::momentum(&self.params, rigging, &rope, &self.two_mode_state())
+            }
+        }
     }
 
     /// The full dynamic state as `[time, x, y, theta_x, theta_y, x', y', theta_x',
     /// theta_y', step, l_rope]` (`step`: the adaptive integrator's carried step size, 0 for
-    /// none); [`restore`](Self::restore) takes it back and continues bit for bit.
+    /// none), with rigging followed by `[phi_x, phi_y, phi_x', phi_y']`;
+    /// [`restore`](Self::restore) takes it back and continues bit for bit.
     pub fn state_vector(&self) -> Vec<f64> {
-        let mut v = Vec::with_capacity(STATE_VECTOR_LEN);
+        let mut v = Vec::with_capacity(self.state_vector_len());
         v.push(self.time);
         v.extend_from_slice(&self.state);
         v.push(self.step);
         v.push(self.rope);
+        if self.rigging.is_some() {
+            v.extend_from_slice(&self.swing);
+        }
         v
+    }
+
+    /// The length of [`state_vector`](Self::state_vector).
+    pub fn state_vector_len(&self) -> usize {
+        STATE_VECTOR_LEN
+            + if self.rigging.is_some() {
+                RIGGING_STATE_LEN
+            } else {
+                0
+            }
     }
 
     /// Continue from a [`state_vector`](Self::state_vector): every value finite, the step
     /// size >= 0, the rope length in `[l_min, l_max]`. On error nothing changes.
     pub fn restore(&mut self, values: &[f64]) -> Result<(), CraneError> {
-        if values.len() != STATE_VECTOR_LEN {
+        if values.len() != self.state_vector_len() {
             return Err(CraneError::StateLength {
-                expected: STATE_VECTOR_LEN,
+                expected: self.state_vector_len(),
                 found: values.len(),
             });
         }
@@ -173,6 +279,9 @@ impl Crane {
         self.state.copy_from_slice(&values[1..STEP]);
         self.step = values[STEP];
         self.rope = values[ROPE];
+        if self.rigging.is_some() {
+            self.swing.copy_from_slice(&values[STATE_VECTOR_LEN..]);
+        }
         Ok(())
     }
 
@@ -207,6 +316,7 @@ impl Crane {
 mod tests {
     use super::*;
     use crate::crane::kinematics::energy;
+    use crate::crane::rigging;
 
     /// A tiny deterministic PRNG (xorshift64): uniform numbers in [-1, 1).
     struct XorShift(u64);
@@ -220,6 +330,48 @@ mod tests {
         }
     }
 
+    /// Random inputs: references within 0.5 m, forces within 2e4 and 1e4 N, accelerations
+    /// within 0.3 m/s^2, a rope speed within 0.8 m/s with a slope within 1 m/s^2.
+    fn random_inputs(rng: &mut XorShift) -> DriveInputs {
+        let mut r = || rng.next();
+        DriveInputs {
+            value: InputValues {
+                x_ref: 0.5 * r(),
+                y_ref: 0.5 * r(),
+                f_x: 2e4 * r(),
+                f_y: 1e4 * r(),
+                a_x: 0.3 * r(),
+                a_y: 0.3 * r(),
+                l_dot: 0.8 * r(),
+            },
+            slope: InputValues {
+                l_dot: r(),
+                ..Default::default()
+            },
+        }
+    }
+
+    /// `|dE/dt - (F_x x' + F_y y' - T_rope l')|` relative to the sum of the terms' sizes,
+    /// with `dE/dt` a fourth-order central difference (step 1e-4 s) of `e(dt)`, the energy
+    /// along the state derivative, and the forces and the tension from `o`.
+    fn balance_residual(
+        e: impl Fn(f64) -> f64,
+        o: &Outputs,
+        velocities: [f64; 2],
+        inputs: &DriveInputs,
+    ) -> f64 {
+        let d = 1e-4;
+        let de_dt = (8.0 * (e(d) - e(-d)) - (e(2.0 * d) - e(-2.0 * d))) / (12.0 * d);
+        let terms = [
+            o.force_x * velocities[0],
+            o.force_y * velocities[1],
+            -o.rope_tension * inputs.value.l_dot,
+        ];
+        let power: f64 = terms.iter().sum();
+        let scale: f64 = terms.iter().map(|t| t.abs()).sum();
+        (de_dt - power).abs() / scale
+    }
+
     /// The largest relative energy-balance residual over `n` random states in `mode`:
     /// `dE/dt` (a fourth-order central difference of [`energy`] along the state derivative
     /// and the prescribed rope, step 1e-4 s) against the power `F_x x' + F_y y' - T_rope l'`
@@ -229,22 +381,8 @@ mod tests {
         let mut crane = Crane::new(CraneParams::default(), mode, Solver::default(), 0.0).unwrap();
         let mut worst = 0.0f64;
         for _ in 0..n {
+            let inputs = random_inputs(&mut rng);
             let mut r = || rng.next();
-            let inputs = DriveInputs {
-                value: InputValues {
-                    x_ref: 0.5 * r(),
-                    y_ref: 0.5 * r(),
-                    f_x: 2e4 * r(),
-                    f_y: 1e4 * r(),
-                    a_x: 0.3 * r(),
-                    a_y: 0.3 * r(),
-                    l_dot: 0.8 * r(),
-                },
-                slope: InputValues {
-                    l_dot: r(),
-                    ..Default::default()
-                },
-            };
             // Angles up to 1.1 rad, rates up to 1.5 rad/s and 1 m/s, rope 1 to 10 m.
             let s: State = [
                 r(),
@@ -267,17 +405,13 @@ mod tests {
                 let moved: State = std::array::from_fn(|i| s[i] + s_dot[i] * dt);
                 energy(crane.params(), &rope(dt), &moved)
             };
-            let d = 1e-4;
-            let de_dt = (8.0 * (e(d) - e(-d)) - (e(2.0 * d) - e(-2.0 * d))) / (12.0 * d);
-            let o = crane.outputs(&inputs);
-            let terms = [
-                o.force_x * s[4],
-                o.force_y * s[5],
-                -o.rope_tension * inputs.value.l_dot,
-            ];
-            let power: f64 = terms.iter().sum();
-            let scale: f64 = terms.iter().map(|t| t.abs()).sum();
-            worst = worst.max((de_dt - power).abs() / scale);
+            let velocities = [s[4], s[5]];
+            worst = worst.max(balance_residual(
+                e,
+                &crane.outputs(&inputs),
+                velocities,
+                &inputs,
+            ));
         }
         worst
     }
@@ -296,5 +430,119 @@ mod tests {
             println!("{mode:?}: largest relative energy-balance residual {worst:.2e}");
             assert!(worst < 1e-8, "{mode:?}: residual {worst:e}");
         }
+    }
+
+    /// The largest relative energy-balance residual of the two-mode plant (hook 700 kg,
+    /// rigging 1 m) over `n` random states in `mode`, as [`energy_balance_residual`].
+    fn two_mode_energy_balance_residual(mode: DriveMode, n: usize) -> f64 {
+        let mut rng = XorShift(0x9E37_79B9_7F4A_7C15);
+        let rigging = Rigging::new(700.0, 1.0).unwrap();
+        let mut crane = Crane::new(CraneParams::default(), mode, Solver::default(), 0.0)
+            .unwrap()
+            .with_rigging(rigging);
+        let mut worst = 0.0f64;
+        for _ in 0..n {
+            let inputs = random_inputs(&mut rng);
+            let mut r = || rng.next();
+            // Angles up to 0.8 rad, rates up to 1.5 rad/s and 1 m/s, rope 1 to 10 m.
+            let s: TwoModeState = std::array::from_fn(|i| match i {
+                2..=5 => 0.8 * r(),
+                8..=11 => 1.5 * r(),
+                _ => r(),
+            });
+            let l = 5.5 + 4.5 * r();
+            let mut v = vec![0.0];
+            v.extend_from_slice(&[s[0], s[1], s[2], s[3], s[6], s[7], s[8], s[9]]);
+            v.extend_from_slice(&[0.0, l, s[4], s[5], s[10], s[11]]);
+            crane.restore(&v).unwrap();
+            let rope = |dt: f64| Rope::during_step(l, &inputs, dt);
+            let s_dot = crane.two_mode_derivative(&rigging, &rope(0.0), &s, &inputs.value);
+            let e = |dt: f64| {
+                let moved: TwoModeState = std::array::from_fn(|i| s[i] + s_dot[i] * dt);
+                rigging::energy(crane.params(), &rigging, &rope(dt), &moved)
+            };
+            let velocities = [s[6], s[7]];
+            worst = worst.max(balance_residual(
+                e,
+                &crane.outputs(&inputs),
+                velocities,
+                &inputs,
+            ));
+        }
+        worst
+    }
+
+    #[test]
+    fn with_rigging_energy_changes_by_the_drive_power_less_the_winch_power() {
+        // The same balance for the hook and payload: dE/dt = F_x x' + F_y y' - T_rope l',
+        // with the tension of the hoist rope from the hook's and the payload's
+        // accelerations. A wrong hoisting term, bias or tension leaves O(1) residuals.
+        for mode in [DriveMode::Force, DriveMode::Position, DriveMode::Kinematic] {
+            let worst = two_mode_energy_balance_residual(mode, 200);
+            println!("{mode:?}: largest relative energy-balance residual {worst:.2e}");
+            assert!(worst < 1e-8, "{mode:?}: residual {worst:e}");
+        }
+    }
+
+    #[test]
+    fn with_rigging_the_state_vector_carries_the_swing_and_restores_bit_for_bit() {
+        let rigging = Rigging::new(700.0, 1.0).unwrap();
+        let p = CraneParams {
+            theta_x_0: 0.1,
+            ..Default::default()
+        };
+        let mut crane = Crane::new(p, DriveMode::Position, Solver::default(), 0.0)
+            .unwrap()
+            .with_rigging(rigging);
+        let inputs = DriveInputs::held(InputValues {
+            x_ref: 1.0,
+            ..Default::default()
+        });
+        crane.advance(0.5, &inputs).unwrap();
+        let saved = crane.state_vector();
+        assert_eq!(saved.len(), STATE_VECTOR_LEN + RIGGING_STATE_LEN);
+        let mut copy = crane.clone();
+        crane.advance(0.5, &inputs).unwrap();
+        copy.advance(0.1, &inputs).unwrap();
+        copy.restore(&saved).unwrap();
+        copy.advance(0.5, &inputs).unwrap();
+        assert_eq!(copy.state_vector(), crane.state_vector());
+        assert!(copy.restore(&saved[..STATE_VECTOR_LEN]).is_err());
+        // The rigging started in line with the rope (phi = theta_x_0) and swings apart.
+        assert_ne!(crane.rigging_swing()[0], crane.state()[2]);
+    }
+
+    #[test]
+    fn with_rigging_the_outputs_report_both_modes_and_the_payload_below_the_hook() {
+        let rigging = Rigging::new(700.0, 1.0).unwrap();
+        let crane = Crane::new(
+            CraneParams::default(),
+            DriveMode::Kinematic,
+            Solver::default(),
+            0.0,
+        )
+        .unwrap()
+        .with_rigging(rigging);
+        let o = crane.outputs(&DriveInputs::default());
+        assert_eq!(
+            o.mode_frequencies,
+            rigging::mode_frequencies(700.0, 7000.0, 2.5, 1.0, 9.81)
+        );
+        // At rest: the payload 3.5 m below the trolley, the rope holding hook and payload.
+        assert!((o.z_p + 3.5).abs() < 1e-15);
+        assert!((o.rope_tension - 7700.0 * 9.81).abs() < 1e-9);
+        let single = Crane::new(
+            CraneParams::default(),
+            DriveMode::Kinematic,
+            Solver::default(),
+            0.0,
+        )
+        .unwrap()
+        .outputs(&DriveInputs::default());
+        assert_eq!(single.mode_frequencies, [single.pendulum_frequency, 0.0]);
+        assert_eq!(
+            (single.phi_x, single.phi_y),
+            (single.theta_x, single.theta_y)
+        );
     }
 }

@@ -4,6 +4,9 @@ use super::drive::{accelerations, DriveMode, InputValues};
 use super::dynamics::{rope_tension, EquationsOfMotion};
 use super::kinematics::{energy_at, RopeAngles};
 use super::params::CraneParams;
+use super::rigging::{
+    self, hook_and_payload, mode_frequencies, Rigging, TwoModeEquations, TwoModeState,
+};
 use super::rope::Rope;
 use super::state::State;
 use std::f64::consts::TAU;
@@ -45,8 +48,17 @@ pub struct Outputs {
     /// Small-swing natural frequency `f_pendulum = sqrt(g / l_rope) / (2 pi)` \[Hz\] of the
     /// pendulum at the current rope length, the carts held.
     pub pendulum_frequency: f64,
-    /// Rope tension `T_rope` \[N\]: `m g` for a payload hanging at rest.
+    /// Rope tension `T_rope` \[N\]: `m g` for a payload hanging at rest (`(m_hook + m) g`
+    /// with rigging).
     pub rope_tension: f64,
+    /// The rigging's angle in the x-z plane `phi_x` \[rad\] (`theta_x` without rigging).
+    pub phi_x: f64,
+    /// The rigging's angle out of the x-z plane `phi_y` \[rad\] (`theta_y` without rigging).
+    pub phi_y: f64,
+    /// The small-swing frequencies of the two modes at the current rope length, the carts
+    /// held \[Hz\]: with rigging the double pendulum's, lower first; without, the
+    /// pendulum's `f_pendulum` and 0.
+    pub mode_frequencies: [f64; 2],
 }
 
 impl Outputs {
@@ -67,6 +79,7 @@ impl Outputs {
             .map_or(([f64::NAN; 2], f64::NAN), |a| {
                 (a.force, rope_tension(p, rope, s, &angles, &a.q_dd))
             });
+        let pendulum_frequency = (p.g / rope.length).sqrt() / TAU;
         Self {
             x: s[0],
             y: s[1],
@@ -83,8 +96,57 @@ impl Outputs {
             force_y: force[1],
             energy: energy_at(p, rope, s, &angles),
             rope_length: rope.length,
+            pendulum_frequency,
+            rope_tension: tension,
+            phi_x: s[2],
+            phi_y: s[3],
+            mode_frequencies: [pendulum_frequency, 0.0],
+        }
+    }
+
+    /// The outputs of the two-mode plant: crane `p` with `rigging` and the hoist `rope` at
+    /// state `s` in `mode` under inputs `u` (the payload's position is below the rigging).
+    pub fn two_mode(
+        p: &CraneParams,
+        rigging: &Rigging,
+        mode: DriveMode,
+        rope: &Rope,
+        s: &TwoModeState,
+        u: &InputValues,
+    ) -> Self {
+        let (_, [x_p, y_p, z_p], _, _) = hook_and_payload(rigging, rope, s);
+        let eom = TwoModeEquations::at(p, rigging, rope, s);
+        let (force, tension) = rigging::accelerations(p, mode, &eom, s, u)
+            .map_or(([f64::NAN; 2], f64::NAN), |(q_dd, force)| {
+                (force, eom.rope_tension(&q_dd))
+            });
+        Self {
+            x: s[0],
+            y: s[1],
+            v_x: s[6],
+            v_y: s[7],
+            theta_x: s[2],
+            theta_y: s[3],
+            omega_x: s[8],
+            omega_y: s[9],
+            x_p,
+            y_p,
+            z_p,
+            force_x: force[0],
+            force_y: force[1],
+            energy: rigging::energy(p, rigging, rope, s),
+            rope_length: rope.length,
             pendulum_frequency: (p.g / rope.length).sqrt() / TAU,
             rope_tension: tension,
+            phi_x: s[4],
+            phi_y: s[5],
+            mode_frequencies: mode_frequencies(
+                rigging.m_hook,
+                p.m,
+                rope.length,
+                rigging.l_rigging,
+                p.g,
+            ),
         }
     }
 }

@@ -32,6 +32,7 @@
 //! `w^2 = g ((m_h + m)(l + l_r) -/+ sqrt((m_h + m)^2 (l + l_r)^2 - 4 m_h (m_h + m) l l_r)) / (2 m_h l l_r)`
 //! ([`mode_frequencies`]).
 
+use super::drive::{drive_forces, DriveMode, InputValues};
 use super::kinematics::RopeAngles;
 use super::params::CraneParams;
 use super::rope::Rope;
@@ -131,11 +132,27 @@ pub fn energy(p: &CraneParams, rigging: &Rigging, rope: &Rope, s: &TwoModeState)
         + p.g * (rigging.m_hook * r_h[2] + p.m * r_p[2])
 }
 
+/// Generalized momenta of the two cart coordinates \[kg m/s\]:
+/// `[M_x x' + m_h x_h' + m x_p', M_y y' + m_h y_h' + m y_p']`. x and y are cyclic in the
+/// Lagrangian (also while hoisting), so with zero drive force each is conserved.
+pub fn momentum(p: &CraneParams, rigging: &Rigging, rope: &Rope, s: &TwoModeState) -> [f64; 2] {
+    let (_, _, v_h, v_p) = hook_and_payload(rigging, rope, s);
+    [0, 1].map(|i| [p.m_x, p.m_y][i] * s[6 + i] + rigging.m_hook * v_h[i] + p.m * v_p[i])
+}
+
 /// The equations of motion of the two-mode plant at one state, `M q'' = Q + [f, 0]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TwoModeEquations {
     mass: [[f64; 6]; 6],
     forces: [f64; 6],
+    /// The hook's and the payload's Jacobians (rows x, y, z) and velocity-product terms.
+    hook: ([[f64; 6]; 3], [f64; 3]),
+    payload: ([[f64; 6]; 3], [f64; 3]),
+    /// The hoist rope's direction, the masses on it and gravity.
+    rope_direction: [f64; 3],
+    m_hook: f64,
+    m: f64,
+    g: f64,
 }
 
 impl TwoModeEquations {
@@ -176,7 +193,38 @@ impl TwoModeEquations {
                 forces[a] += m * (0..3).map(|i| jacobian[i][a] * pull[i]).sum::<f64>();
             }
         }
-        Self { mass, forces }
+        Self {
+            mass,
+            forces,
+            hook: (hook, b_hook),
+            payload: (payload, b_payload),
+            rope_direction: u,
+            m_hook: rigging.m_hook,
+            m: p.m,
+            g: p.g,
+        }
+    }
+
+    /// The hoist rope's tension \[N\] under accelerations `q_dd`: the rope holds the hook
+    /// and the payload (the rigging's pull is internal), so
+    /// `T = u . ((m_h + m) g_vec - m_h r_h'' - m r_p'')`; `(m_h + m) g` at rest.
+    pub fn rope_tension(&self, q_dd: &[f64; 6]) -> f64 {
+        let acceleration = |(jacobian, bias): &([[f64; 6]; 3], [f64; 3]), i: usize| {
+            (0..6).map(|c| jacobian[i][c] * q_dd[c]).sum::<f64>() + bias[i]
+        };
+        (0..3)
+            .map(|i| {
+                let weight = if i == 2 {
+                    -(self.m_hook + self.m) * self.g
+                } else {
+                    0.0
+                };
+                self.rope_direction[i]
+                    * (weight
+                        - self.m_hook * acceleration(&self.hook, i)
+                        - self.m * acceleration(&self.payload, i))
+            })
+            .sum()
     }
 
     /// `[x'', y'', theta_x'', theta_y'', phi_x'', phi_y'']` under drive forces `f`; `None`
@@ -202,6 +250,22 @@ impl TwoModeEquations {
         let force =
             [0, 1].map(|r| (0..6).map(|c| self.mass[r][c] * q_dd[c]).sum::<f64>() - self.forces[r]);
         Some((q_dd, force))
+    }
+}
+
+/// The accelerations `q''` and the drive forces of crane `p` with `rigging` and the hoist
+/// `rope` at state `s` in `mode` under inputs `u`, with the equations `eom` at that state;
+/// `None` where they are singular.
+pub fn accelerations(
+    p: &CraneParams,
+    mode: DriveMode,
+    eom: &TwoModeEquations,
+    s: &TwoModeState,
+    u: &InputValues,
+) -> Option<([f64; 6], [f64; 2])> {
+    match drive_forces(p, mode, [s[0], s[1]], [s[6], s[7]], u) {
+        Some(f) => Some((eom.with_forces(f)?, f)),
+        None => eom.with_cart_accelerations([u.a_x, u.a_y]),
     }
 }
 
@@ -327,10 +391,7 @@ mod tests {
         // velocities, not the mass matrix) and the horizontal momentum stay constant.
         let (p, rigging) = plant();
         let rope = Rope::fixed(p.l);
-        let momentum = |s: &TwoModeState| {
-            let (_, _, v_h, v_p) = hook_and_payload(&rigging, &rope, s);
-            [0, 1].map(|i| [p.m_x, p.m_y][i] * s[6 + i] + rigging.m_hook * v_h[i] + p.m * v_p[i])
-        };
+        let momentum = |s: &TwoModeState| momentum(&p, &rigging, &rope, s);
         let start = S;
         let solver = DormandPrince::new(1e-11, 1e-12).unwrap();
         let end = solver

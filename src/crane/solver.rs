@@ -1,6 +1,5 @@
 //! The choice of integrator for the crane and its dispatch.
 
-use super::state::State;
 use crate::ode::{DormandPrince, OdeError, Outcome, Rk4};
 use crate::validation::RangeError;
 
@@ -58,14 +57,14 @@ impl Integrator {
 
     /// Integrate `f` from `(t0, x0)` over `h`, starting with step size `step` where the
     /// method is adaptive.
-    pub(super) fn integrate(
+    pub(super) fn integrate<const N: usize>(
         &self,
-        f: impl FnMut(f64, &State) -> State,
+        f: impl FnMut(f64, &[f64; N]) -> [f64; N],
         t0: f64,
-        x0: &State,
+        x0: &[f64; N],
         h: f64,
         step: Option<f64>,
-    ) -> Result<Outcome<8>, OdeError> {
+    ) -> Result<Outcome<N>, OdeError> {
         match self {
             Self::Rk4(rk) => rk.integrate(f, t0, x0, h),
             Self::DormandPrince(dp) => dp.integrate(f, t0, x0, h, step),

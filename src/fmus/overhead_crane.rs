@@ -1,12 +1,13 @@
 //! The OverheadCrane FMU: the nonlinear two-axis overhead crane of [`crate::crane`] with its
 //! drive control, integrated inside each communication step.
 
+use crate::crane::rigging::Rigging;
 use crate::crane::{Crane, CraneError, CraneParams, DriveInputs, DriveMode, InputValues, Solver};
 use crate::fmi::{
     DefaultExperiment, EnumerationItem, EnumerationType, Interface, Model, ModelError,
     SnapshotError, StateReader, StateWriter, TokenCache, Unit, ValueReference, Values, Variable,
 };
-use crate::validation::RangeError;
+use crate::validation::{between, non_negative, RangeError};
 use std::f64::consts::FRAC_PI_2;
 
 /// Value references of the OverheadCrane FMU (their positions in [`VARIABLES`]).
@@ -106,6 +107,18 @@ pub mod vr {
     pub const MODE_ITEM: ValueReference = 45;
     /// `solver_item`: `solver` as an Integer, for importers that cannot set Enumerations.
     pub const SOLVER_ITEM: ValueReference = 46;
+    /// `m_hook`: the hook block's mass.
+    pub const M_HOOK: ValueReference = 47;
+    /// `l_rigging`: the rigging's length, hook to payload (0: no rigging).
+    pub const L_RIGGING: ValueReference = 48;
+    /// `phi_x`: rigging angle in the x-z plane.
+    pub const PHI_X: ValueReference = 49;
+    /// `phi_y`: rigging angle out of the x-z plane.
+    pub const PHI_Y: ValueReference = 50;
+    /// `f_mode1`: the lower small-swing mode frequency.
+    pub const F_MODE1: ValueReference = 51;
+    /// `f_mode2`: the higher small-swing mode frequency (0 without rigging).
+    pub const F_MODE2: ValueReference = 52;
 }
 
 const fn item(name: &'static str, description: &'static str) -> EnumerationItem {
@@ -136,7 +149,7 @@ pub static SOLVER: EnumerationType = EnumerationType {
 /// What `f_max` allows: the FMI value 0 stands for the crane's "no limit".
 const F_MAX_ALLOWED: &str = "[0, inf), where 0 means no limit";
 
-static VARIABLES: [Variable; 47] = [
+static VARIABLES: [Variable; 53] = [
     Variable::enumeration_parameter("mode", vr::MODE, &DRIVE_MODE, 1, "Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)"),
     Variable::real_parameter("M_x", vr::M_X, 10_000.0, "Mass moving along x (girder), payload excluded (> 0)")
         .unit(Unit::KILOGRAM)
@@ -222,11 +235,11 @@ static VARIABLES: [Variable; 47] = [
     Variable::real_output("omega_y", vr::OMEGA_Y, "Rate of the rope angle theta_y")
         .unit(Unit::RADIAN_PER_SECOND)
         .display_unit("deg/s"),
-    Variable::real_output("x_p", vr::X_P, "Payload position, x: x + l_rope sin(theta_x) cos(theta_y)")
+    Variable::real_output("x_p", vr::X_P, "Payload position, x: x + l_rope sin(theta_x) cos(theta_y) (+ l_rigging sin(phi_x) cos(phi_y) with rigging)")
         .unit(Unit::METRE),
-    Variable::real_output("y_p", vr::Y_P, "Payload position, y: y + l_rope sin(theta_y)")
+    Variable::real_output("y_p", vr::Y_P, "Payload position, y: y + l_rope sin(theta_y) (+ l_rigging sin(phi_y) with rigging)")
         .unit(Unit::METRE),
-    Variable::real_output("z_p", vr::Z_P, "Payload position, z: -l_rope cos(theta_x) cos(theta_y), below the suspension point")
+    Variable::real_output("z_p", vr::Z_P, "Payload position, z: -l_rope cos(theta_x) cos(theta_y) (- l_rigging cos(phi_x) cos(phi_y) with rigging), below the suspension point")
         .unit(Unit::METRE),
     // Direct feedthrough: the PD law on x_ref (position mode), the saturated f_x (force
     // mode), and in kinematic mode the force realising a_x, which couples to a_y through
@@ -254,16 +267,32 @@ static VARIABLES: [Variable; 47] = [
     Variable::real_output("f_pendulum", vr::F_PENDULUM, "Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper's frequency input")
         .unit(Unit::HERTZ),
     // The tension follows the cart accelerations (the drive inputs) and the hoisting terms.
-    Variable::real_output("T_rope", vr::T_ROPE, "Rope tension: m g for a payload hanging at rest, m (g - l'') when paying out at acceleration l''")
+    Variable::real_output("T_rope", vr::T_ROPE, "Rope tension: m g for a payload hanging at rest ((m_hook + m) g with rigging), m (g - l'') when paying out at acceleration l''")
         .unit(Unit::NEWTON)
         .depends_on(&["x_ref", "y_ref", "f_x", "f_y", "a_x", "a_y", "l_dot"]),
     Variable::enumeration_alias("mode_item", vr::MODE_ITEM, &DRIVE_MODE, "mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it"),
     Variable::enumeration_alias("solver_item", vr::SOLVER_ITEM, &SOLVER, "solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it"),
+    Variable::real_parameter("m_hook", vr::M_HOOK, 0.0, "Hook block mass (>= 0; > 0 with rigging): a point mass at the end of the hoist rope. Without rigging it adds to the payload")
+        .unit(Unit::KILOGRAM)
+        .min(0.0),
+    Variable::real_parameter("l_rigging", vr::L_RIGGING, 0.0, "Rigging length from the hook to the payload, in [0, l_max]; 0 (default): the payload hangs on the rope (one mode), > 0: hook and payload form a double pendulum (two modes)")
+        .unit(Unit::METRE)
+        .min(0.0),
+    Variable::real_output("phi_x", vr::PHI_X, "Rigging angle in the x-z plane (theta_x without rigging)")
+        .unit(Unit::RADIAN)
+        .display_unit("deg"),
+    Variable::real_output("phi_y", vr::PHI_Y, "Rigging angle out of the x-z plane (theta_y without rigging)")
+        .unit(Unit::RADIAN)
+        .display_unit("deg"),
+    Variable::real_output("f_mode1", vr::F_MODE1, "Lower small-swing mode frequency at the current rope length, the carts held (f_pendulum without rigging), for a shaper's frequency input")
+        .unit(Unit::HERTZ),
+    Variable::real_output("f_mode2", vr::F_MODE2, "Higher small-swing mode frequency at the current rope length, the carts held (0 without rigging)")
+        .unit(Unit::HERTZ),
 ];
 
 static INTERFACE: Interface = Interface {
     model_identifier: "OverheadCrane",
-    description: "Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince",
+    description: "Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince",
     variables: &VARIABLES,
     enumerations: &[&DRIVE_MODE, &SOLVER],
     default_experiment: DefaultExperiment {
@@ -320,6 +349,14 @@ fn unchecked_params(values: &Values) -> CraneParams {
         l_min: values.real(vr::L_MIN),
         l_max: values.real(vr::L_MAX),
     }
+}
+
+/// `m_hook` and `l_rigging`, each checked on its own (>= 0).
+fn hook(values: &Values) -> Result<(f64, f64), RangeError> {
+    Ok((
+        non_negative("m_hook", values.real(vr::M_HOOK))?,
+        non_negative("l_rigging", values.real(vr::L_RIGGING))?,
+    ))
 }
 
 /// The two integrator settings given by `values`, `[RK4, Dormand-Prince]`, both checked
@@ -379,14 +416,27 @@ impl Model for OverheadCrane {
 
     fn initialize(values: &Values, start_time: f64) -> Result<Self, ModelError> {
         let (mode, solver) = settings(values)?;
-        let crane = Crane::new(params(values)?, mode, solver, start_time)?;
-        Ok(Self { crane })
+        let mut p = params(values)?;
+        let (m_hook, l_rigging) = hook(values)?;
+        between("l_rigging", l_rigging, ("0", 0.0), ("l_max", p.l_max))?;
+        if l_rigging == 0.0 {
+            // The hook and the payload are one point mass on the rope.
+            p.m += m_hook;
+            return Ok(Self {
+                crane: Crane::new(p, mode, solver, start_time)?,
+            });
+        }
+        let rigging = Rigging::new(m_hook, l_rigging)?;
+        Ok(Self {
+            crane: Crane::new(p, mode, solver, start_time)?.with_rigging(rigging),
+        })
     }
 
     /// Each value on its own: `l` against `l_min` and `l_max` waits for
     /// fmi2ExitInitializationMode, so the three can be set in any order.
     fn check_parameter(values: &Values) -> Result<(), ModelError> {
         settings(values)?;
+        hook(values)?;
         unchecked_params(values)
             .validate_each()
             .map_err(in_fmi_terms)?;
@@ -413,6 +463,10 @@ impl Model for OverheadCrane {
             (vr::L_ROPE, o.rope_length),
             (vr::F_PENDULUM, o.pendulum_frequency),
             (vr::T_ROPE, o.rope_tension),
+            (vr::PHI_X, o.phi_x),
+            (vr::PHI_Y, o.phi_y),
+            (vr::F_MODE1, o.mode_frequencies[0]),
+            (vr::F_MODE2, o.mode_frequencies[1]),
         ];
         for (vr, value) in outputs {
             values.set_real(vr, value);
@@ -715,5 +769,63 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_hook_without_rigging_adds_to_the_payload() {
+        // m_hook = 700 kg, l_rigging = 0: one point mass of 7700 kg on the rope, bit for bit.
+        let mut values = start();
+        values.set_real(vr::M_HOOK, 700.0);
+        let with_hook = OverheadCrane::initialize(&values, 0.0).unwrap();
+        let mut values = start();
+        values.set_real(vr::M, 7700.0);
+        let heavier = OverheadCrane::initialize(&values, 0.0).unwrap();
+        assert_eq!(with_hook, heavier);
+        assert!(with_hook.crane.rigging().is_none());
+    }
+
+    #[test]
+    fn rigging_makes_the_two_mode_plant_and_bad_rigging_is_refused_by_name() {
+        let mut values = start();
+        values.set_real(vr::M_HOOK, 700.0);
+        values.set_real(vr::L_RIGGING, 1.0);
+        let model = OverheadCrane::initialize(&values, 0.0).unwrap();
+        assert_eq!(model.crane.rigging().unwrap().l_rigging, 1.0);
+        let refused = |edits: &[(ValueReference, f64)]| {
+            let mut values = start();
+            for &(vr, v) in edits {
+                values.set_real(vr, v);
+            }
+            OverheadCrane::initialize(&values, 0.0).unwrap_err().message
+        };
+        let cases: [(&[(ValueReference, f64)], &str); 4] = [
+            (
+                &[(vr::M_HOOK, -1.0)],
+                "m_hook = -1 is not allowed: the allowed range is [0, inf)",
+            ),
+            (
+                &[(vr::L_RIGGING, f64::NAN)],
+                "l_rigging = NaN is not allowed",
+            ),
+            (
+                &[(vr::M_HOOK, 700.0), (vr::L_RIGGING, 25.0)],
+                "l_rigging = 25 is not allowed: the allowed range is [0, l_max] = [0, 20]",
+            ),
+            (
+                &[(vr::L_RIGGING, 1.0)],
+                "m_hook = 0 is not allowed: the allowed range is (0, inf) with rigging",
+            ),
+        ];
+        for (edits, message) in cases {
+            let text = refused(edits);
+            assert!(text.starts_with(message), "{text}");
+        }
+        // A negative mass is refused when it is set, the rigging against l_max at exit.
+        let mut values = start();
+        values.set_real(vr::M_HOOK, -1.0);
+        assert!(OverheadCrane::check_parameter(&values).is_err());
+        let mut values = start();
+        values.set_real(vr::L_RIGGING, 25.0);
+        assert!(OverheadCrane::check_parameter(&values).is_ok());
     }
 }

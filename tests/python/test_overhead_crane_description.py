@@ -30,12 +30,15 @@ PARAMETERS = {
     "atol": (1e-10, None),
     "l_min": (0.5, "m"),
     "l_max": (20.0, "m"),
+    "m_hook": (0.0, "kg"),
+    "l_rigging": (0.0, "m"),
 }
 INPUTS = {"x_ref": "m", "y_ref": "m", "f_x": "N", "f_y": "N", "a_x": "m/s2", "a_y": "m/s2", "l_dot": "m/s"}
 OUTPUTS = {
     "x": "m", "y": "m", "v_x": "m/s", "v_y": "m/s", "theta_x": "rad", "theta_y": "rad",
     "omega_x": "rad/s", "omega_y": "rad/s", "x_p": "m", "y_p": "m", "z_p": "m",
     "F_x": "N", "F_y": "N", "E": "J", "l_rope": "m", "f_pendulum": "Hz", "T_rope": "N",
+    "phi_x": "rad", "phi_y": "rad", "f_mode1": "Hz", "f_mode2": "Hz",
 }
 
 
@@ -61,7 +64,7 @@ def test_interface_is_the_documented_contract(md):
         for name, unit in names.items():
             v = variables[name]
             assert (v.causality, v.variability, v.unit) == (causality, "continuous", unit), name
-    for name in ["theta_x_0", "theta_y_0", "theta_x", "theta_y"]:
+    for name in ["theta_x_0", "theta_y_0", "theta_x", "theta_y", "phi_x", "phi_y"]:
         assert variables[name].displayUnit == "deg", name
     for name in ["omega_x", "omega_y"]:
         assert variables[name].displayUnit == "deg/s", name
