@@ -572,17 +572,21 @@ def report(out):
 
 def main(argv=None):
     import hoisting  # beyond the paper: the same move while the rope is hoisted
+    import two_mode  # beyond the paper: a hook and rigging, two swing modes
 
     def produce(out):
         begin = perf_counter()
         summary = report(out)
         paper_done = perf_counter()
         hoisting.report(out)
+        hoisting_done = perf_counter()
+        two_mode.report(out)
         end = perf_counter()
         print(f"\n{summary}")
         print(
             f"paper.py: {end - begin:.2f} s: the paper's study, tables, plots and timing {paper_done - begin:.2f} s, "
-            f"the hoisting study ({len(hoisting.cases())} cases, the same pool) {end - paper_done:.2f} s"
+            f"the hoisting study ({len(hoisting.cases())} cases, the same pool) {hoisting_done - paper_done:.2f} s, "
+            f"the two-mode study ({len(two_mode.cases())} cases) {end - hoisting_done:.2f} s"
         )
 
     return front_door(__doc__, argv, produce)
