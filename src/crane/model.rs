@@ -545,4 +545,29 @@ mod tests {
             (single.theta_x, single.theta_y)
         );
     }
+
+    #[test]
+    fn with_rigging_both_solvers_keep_the_free_swing_energy() {
+        // Force mode without force, 10 s of two-mode swing from theta_x_0 = 0.2 rad: E (of
+        // the carts, hook and payload) constant to 1e-7 of the swing's energy with RK4
+        // (h_int 1 ms, error ~ h^4) and Dormand-Prince (rtol 1e-8).
+        let rigging = Rigging::new(700.0, 1.0).unwrap();
+        let p = CraneParams {
+            theta_x_0: 0.2,
+            ..Default::default()
+        };
+        let swing = (700.0 + p.m) * p.g * (p.l + 1.0) * (1.0 - crate::math::cos(0.2));
+        for solver in [Solver::Rk4 { h_int: 1e-3 }, Solver::default()] {
+            let mut crane = Crane::new(p, DriveMode::Force, solver, 0.0)
+                .unwrap()
+                .with_rigging(rigging);
+            let inputs = DriveInputs::default();
+            let e0 = crane.outputs(&inputs).energy;
+            for _ in 0..1000 {
+                crane.advance(0.01, &inputs).unwrap();
+            }
+            let drift = (crane.outputs(&inputs).energy - e0).abs();
+            assert!(drift < 1e-7 * swing, "{solver:?}: {drift} J of {swing} J");
+        }
+    }
 }
