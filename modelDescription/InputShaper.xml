@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="InputShaper" guid="{a2f69aaa-c477-11db-28a4-1d20002871d9}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="InputShaper" guid="{0c499392-64e3-c1b3-e515-51595a5d3692}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -82,7 +82,7 @@
     <ScalarVariable name="f_n_in" valueReference="15" description="Frequency to track (with track_frequency), &gt;= f_n_min; over each step the shaper&apos;s frequency moves linearly to it. 0 stands for no value yet (some masters start connected inputs at 0): the shaper keeps its current frequency" causality="input" variability="continuous">
       <Real unit="Hz" start="0.3153"/>
     </ScalarVariable>
-    <ScalarVariable name="duration_max" valueReference="16" description="Longest delay the shaper may need (&gt; 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused; it bounds the input history kept to duration_max / step pieces per axis" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="duration_max" valueReference="16" description="Longest delay the shaper may need (&gt; 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused, and the SI design searches up to it; it bounds the input history kept to duration_max / step pieces per axis" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="60"/>
     </ScalarVariable>
     <ScalarVariable name="shaper_item" valueReference="17" description="shaper as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps shaper; an item number 1 (none) .. 11 (SI) overrides it" causality="parameter" variability="fixed" initial="exact">

@@ -17,6 +17,9 @@ use crate::validation::{finite, RangeError};
 pub const STATE_VECTOR_LEN: usize = 11;
 /// The rigging's part of the state: `[phi_x, phi_y, phi_x', phi_y']`.
 pub const RIGGING_STATE_LEN: usize = 4;
+/// The largest `omega h` RK4 may take on the fastest mode (its stability limit on the
+/// imaginary axis is 2.83).
+const RK4_OSCILLATION_LIMIT: f64 = 2.5;
 
 /// The two-axis overhead crane, advanced one communication step at a time.
 #[derive(Debug, Clone, PartialEq)]
@@ -70,11 +73,34 @@ impl Crane {
     /// The same crane with a hook of `rigging.m_hook` at the end of the hoist rope and the
     /// payload on `rigging.l_rigging` of rigging below it (the two-mode plant of
     /// [`rigging`](super::rigging)); the rigging starts in line with the rope, at rest.
-    pub fn with_rigging(self, rigging: Rigging) -> Self {
-        Self {
+    ///
+    /// With RK4, `h_int` must resolve the second mode at its fastest (the shortest rope,
+    /// `l_min`): `2 pi f_mode2 h_int <= 2.5`, inside RK4's stability limit of 2.83 for an
+    /// undamped oscillation; otherwise `h_int` is refused with the limit.
+    pub fn with_rigging(self, rigging: Rigging) -> Result<Self, RangeError> {
+        if let Solver::Rk4 { h_int } = self.solver {
+            let p = &self.params;
+            let fastest =
+                rigging::mode_frequencies(rigging.m_hook, p.m, p.l_min, rigging.l_rigging, p.g)[1];
+            let limit = RK4_OSCILLATION_LIMIT / (2.0 * std::f64::consts::PI * fastest);
+            if h_int > limit {
+                return Err(RangeError {
+                    name: "h_int",
+                    value: h_int,
+                    allowed: format!(
+                        "(0, {limit:.3e}] for RK4 with this hook and rigging: f_mode2 reaches \
+                         {fastest:.4} Hz at l_min = {} m, and RK4 needs 2 pi f_mode2 h_int <= \
+                         {RK4_OSCILLATION_LIMIT}; or solver = DormandPrince",
+                        p.l_min
+                    )
+                    .into(),
+                });
+            }
+        }
+        Ok(Self {
             rigging: Some(rigging),
             ..self
-        }
+        })
     }
 
     /// The hook and rigging, if any.
@@ -439,7 +465,8 @@ mod tests {
         let rigging = Rigging::new(700.0, 1.0).unwrap();
         let mut crane = Crane::new(CraneParams::default(), mode, Solver::default(), 0.0)
             .unwrap()
-            .with_rigging(rigging);
+            .with_rigging(rigging)
+            .unwrap();
         let mut worst = 0.0f64;
         for _ in 0..n {
             let inputs = random_inputs(&mut rng);
@@ -493,7 +520,8 @@ mod tests {
         };
         let mut crane = Crane::new(p, DriveMode::Position, Solver::default(), 0.0)
             .unwrap()
-            .with_rigging(rigging);
+            .with_rigging(rigging)
+            .unwrap();
         let inputs = DriveInputs::held(InputValues {
             x_ref: 1.0,
             ..Default::default()
@@ -522,7 +550,8 @@ mod tests {
             0.0,
         )
         .unwrap()
-        .with_rigging(rigging);
+        .with_rigging(rigging)
+        .unwrap();
         let o = crane.outputs(&DriveInputs::default());
         assert_eq!(
             o.mode_frequencies,
@@ -560,7 +589,8 @@ mod tests {
         for solver in [Solver::Rk4 { h_int: 1e-3 }, Solver::default()] {
             let mut crane = Crane::new(p, DriveMode::Force, solver, 0.0)
                 .unwrap()
-                .with_rigging(rigging);
+                .with_rigging(rigging)
+                .unwrap();
             let inputs = DriveInputs::default();
             let e0 = crane.outputs(&inputs).energy;
             for _ in 0..1000 {

@@ -182,7 +182,7 @@ static VARIABLES: [Variable; 29] = [
         "duration_max",
         vr::DURATION_MAX,
         DURATION_MAX_START,
-        "Longest delay the shaper may need (> 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused; it bounds the input history kept to duration_max / step pieces per axis",
+        "Longest delay the shaper may need (> 0): a design that lasts longer (with track_frequency: whose delays at f_n_min would) is refused, and the SI design searches up to it; it bounds the input history kept to duration_max / step pieces per axis",
     )
     .unit(Unit::SECOND),
     Variable::enumeration_alias(
@@ -389,11 +389,12 @@ impl InputShaper {
     fn build(values: &Values, start_time: f64) -> Result<Self, ModelError> {
         let modes = requested_modes(values, true)?;
         if values.boolean(vr::TRACK_FREQUENCY) && !tracks_one_frequency(&modes) {
-            return Err(ModelError::error(
-                "track_frequency follows the frequency of one mode designed for it: it cannot \
-                 be combined with shaper = SI (a band design) or a second mode (shaper2 other \
-                 than none); use SI over the band the frequency moves in instead of tracking",
-            ));
+            return Err(ModelError::error(format!(
+                "track_frequency follows the frequency of one closed-form design and no second \
+                 mode, not {}: set shaper to a closed form and shaper2 to none, or leave \
+                 track_frequency off and design SI over the band the frequency moves in",
+                describe(&modes)
+            )));
         }
         let v_tol = values.real(vr::V_TOL);
         let duration_max = positive("duration_max", values.real(vr::DURATION_MAX))?;
@@ -433,7 +434,12 @@ impl InputShaper {
         match &self.filter {
             Filter::Fixed { .. } if self.summary.duration > limit => Err(refused(
                 self.summary.duration,
-                format!("the design for f_n = {} Hz", values.real(vr::F_N)),
+                format!(
+                    "the design ({})",
+                    requested_modes(values, true)
+                        .map(|modes| describe(&modes))
+                        .unwrap_or_default()
+                ),
             )),
             Filter::Tracking { shaper, .. } if shaper.horizon() > limit => Err(refused(
                 shaper.horizon(),
@@ -588,6 +594,27 @@ fn requested_modes(values: &Values, ordered: bool) -> Result<[Mode; 2], ModelErr
         )?,
     };
     Ok([first, second])
+}
+
+/// The modes' designs in words, e.g. `shaper = ZV at f_n = 0.3 Hz, shaper2 = SI over
+/// [0.9, 1.1] Hz`.
+fn describe(modes: &[Mode; 2]) -> String {
+    let one =
+        |(name, f_name, band_names): (&str, &str, (&str, &str)), mode: &Mode| match mode.design {
+            ShaperDesign::Si => format!(
+                "{name} = SI over [{}, {}] = [{}, {}] Hz",
+                band_names.0, band_names.1, mode.band.f_low, mode.band.f_high
+            ),
+            design => format!("{name} = {} at {f_name} = {} Hz", design.name(), mode.f_n),
+        };
+    let first = one(("shaper", "f_n", ("f_low", "f_high")), &modes[0]);
+    match modes[1].design {
+        ShaperDesign::Kind(ShaperKind::None) => first,
+        _ => format!(
+            "{first}, {}",
+            one(("shaper2", "f_n2", ("f_low2", "f_high2")), &modes[1])
+        ),
+    }
 }
 
 /// Whether the tracking shaper can follow `modes`: one closed-form mode, the second none.

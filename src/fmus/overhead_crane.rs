@@ -428,7 +428,7 @@ impl Model for OverheadCrane {
         }
         let rigging = Rigging::new(m_hook, l_rigging)?;
         Ok(Self {
-            crane: Crane::new(p, mode, solver, start_time)?.with_rigging(rigging),
+            crane: Crane::new(p, mode, solver, start_time)?.with_rigging(rigging)?,
         })
     }
 
@@ -827,5 +827,30 @@ mod tests {
         let mut values = start();
         values.set_real(vr::L_RIGGING, 25.0);
         assert!(OverheadCrane::check_parameter(&values).is_ok());
+    }
+
+    #[test]
+    fn rk4_refuses_an_h_int_that_cannot_follow_the_second_mode() {
+        // Under 7 t on 1 m of rigging, f_mode2 at l_min = 0.5 m is 72 Hz for a 1 kg hook
+        // (h_int <= 2.5 / (2 pi 72 Hz) = 5.5e-3 s: the default 1 ms is fine) and 722 Hz for
+        // a 10 g hook (h_int <= 5.5e-4 s): refused, naming h_int and the limit.
+        let rigged = |m_hook: f64, solver: i32| {
+            let mut values = start();
+            values.set_real(vr::M_HOOK, m_hook);
+            values.set_real(vr::L_RIGGING, 1.0);
+            values.set_integer(vr::SOLVER, solver);
+            OverheadCrane::initialize(&values, 0.0)
+        };
+        assert!(rigged(1.0, 1).is_ok());
+        let err = rigged(0.01, 1).unwrap_err().message;
+        assert!(
+            err.starts_with("h_int = 0.001 is not allowed: the allowed range is (0, 5.508e-4]"),
+            "{err}"
+        );
+        assert!(
+            err.contains("for RK4 with this hook and rigging") && err.contains("DormandPrince"),
+            "{err}"
+        );
+        assert!(rigged(0.01, 2).is_ok());
     }
 }

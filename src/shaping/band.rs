@@ -16,14 +16,19 @@
 //! clarabel solves. The shortest `T` whose optimum is at most `V_tol` is found by bisection.
 //!
 //! **The frequencies.** The set starts as an even grid over each band and grows by exchange:
-//! after each design, `V` is scanned finely over the bands, and where it exceeds `V_tol` the
-//! worst frequencies join the set and the duration is searched again. So the result holds
-//! `V <= V_tol` over the whole band to the scan's resolution, not only at grid points.
+//! after each design, `V` is scanned over the bands and each of its peaks found to full
+//! precision (golden section), and where a peak exceeds `V_tol` its frequency joins the set
+//! and the duration is searched again. So the result holds `V <= V_tol` (to 1e-8) over the
+//! whole band, not only at grid points.
 //!
 //! **Limits.** The search ends at `duration_max`: a band too wide for any shaper that short
-//! is refused with the figures. An optimum whose impulse falls between two grid points shows
-//! as two neighbouring impulses that share its amplitude; the duration is then within
-//! `T / GRID` of the continuous optimum.
+//! is refused with the figures. Damping is limited to 0.8: beyond, the program's
+//! normalisation at the grid's end lets the solver meet `V` with a vanishing last impulse.
+//!
+//! **Impulses.** An optimum's impulse between two grid points shows as neighbouring grid
+//! impulses; each such run is merged into one impulse at its centre of amplitude, the
+//! amplitudes are solved again and the times scaled by the shortest factor that stays within
+//! `V_tol` ([`merged`]). Where no factor within 0.1 % does, the grid impulses are kept.
 
 use super::sensitivity::residual_vibration;
 use super::ImpulseSequence;
@@ -51,8 +56,17 @@ const RUN_FRACTION: f64 = 1e-3;
 const MAX_STRETCH: f64 = 1e-3;
 /// Golden-section steps of that stretch (to about 1e-13).
 const STRETCH_SEARCH: usize = 48;
-/// The search for a feasible duration doubles at most this many times up to duration_max.
-const DOUBLINGS: i32 = 30;
+/// The search for a feasible duration doubles at most this many times (up to duration_max).
+const DOUBLINGS: usize = 64;
+/// The largest damping ratio of an SI band: beyond it the program's normalisation at the
+/// grid's end lets the solver meet V with a vanishing last impulse.
+const ZETA_MAX: f64 = 0.8;
+/// Golden-section steps that refine a scanned peak (to about 1e-10 of the scan's step).
+const PEAK_SEARCH: usize = 48;
+/// Peaks added to the frequency set per band and round, the highest first.
+const PEAKS_PER_ROUND: usize = 16;
+/// From a known shorter bound, the search first tries this much longer (relative).
+const KNOWN_STEP: f64 = 0.05;
 /// The bisection stops when the bracket is this small, relative to its upper end.
 const DURATION_TOLERANCE: f64 = 1e-7;
 /// The cone solver's gap and feasibility tolerances (its defaults are 1e-8).
@@ -69,8 +83,10 @@ pub struct Band {
     pub f_low: f64,
     /// Highest frequency \[Hz\], at least `f_low`; equal to it for a single frequency.
     pub f_high: f64,
-    /// Damping ratio of the mode, in [0, 1).
+    /// Damping ratio of the mode, in [0, 1) (at most 0.8 for an SI design).
     pub zeta: f64,
+    /// The name of the damping's variable, for refusals.
+    pub zeta_name: &'static str,
 }
 
 impl Band {
@@ -88,7 +104,16 @@ impl Band {
             f_low,
             f_high,
             zeta,
+            zeta_name,
         })
+    }
+
+    /// Refuse a damping beyond what an SI design handles (`zeta <= 0.8`).
+    pub fn check_si_damping(&self) -> Result<(), RangeError> {
+        check(self.zeta_name, self.zeta, "[0, 0.8] for SI", |z| {
+            z <= ZETA_MAX
+        })?;
+        Ok(())
     }
 
     /// `count` angular frequencies \[rad/s\] spread evenly over the band, both edges
@@ -129,8 +154,18 @@ pub enum BandError {
         v_tol: f64,
         /// The longest duration allowed \[s\].
         duration_max: f64,
+        /// The longest duration tried \[s\] (`duration_max`, unless that is more than
+        /// 2^64 half periods of the highest frequency).
+        longest: f64,
         /// The smallest largest-`V` a shaper of that duration reaches.
         best: f64,
+    },
+    /// The exchange of frequencies left `V` above `V_tol` somewhere in the bands.
+    NotSettled {
+        /// The tolerance asked for.
+        v_tol: f64,
+        /// The largest `V` of the last design.
+        v_max: f64,
     },
     /// The cone solver did not finish (its status); not expected for these programs.
     Solver(String),
@@ -144,6 +179,7 @@ impl fmt::Display for BandError {
                 bands,
                 v_tol,
                 duration_max,
+                longest,
                 best,
             } => {
                 let list: Vec<String> = bands
@@ -157,15 +193,26 @@ impl fmt::Display for BandError {
                         )
                     })
                     .collect();
+                let tried = if longest < duration_max {
+                    format!("{longest} s (duration_max = {duration_max} s)")
+                } else {
+                    format!("duration_max = {duration_max} s")
+                };
                 write!(
                     f,
-                    "no SI shaper of at most duration_max = {duration_max} s keeps the residual \
-                     vibration at or below V_tol = {v_tol} over {}: the best of that duration \
-                     leaves {best:.4}. A wider band needs a longer shaper; narrow the band, \
-                     raise V_tol or raise duration_max",
+                    "no SI shaper of at most {tried} keeps the residual vibration at or below \
+                     V_tol = {v_tol} over {}: the best of that duration leaves {best:.3e}. A \
+                     wider band needs a longer shaper; narrow the band, raise V_tol or raise \
+                     duration_max",
                     list.join(" and ")
                 )
             }
+            BandError::NotSettled { v_tol, v_max } => write!(
+                f,
+                "the SI design did not settle: after {EXCHANGES} rounds of adding the \
+                 frequencies where V exceeded V_tol = {v_tol}, the best still leaves \
+                 {v_max:.6e} in the band; narrow the band or raise V_tol"
+            ),
             BandError::Solver(status) => write!(
                 f,
                 "the SI design's cone program did not solve (clarabel status {status})"
@@ -187,26 +234,32 @@ impl From<RangeError> for BandError {
 pub fn design(bands: &[Band], v_tol: f64, duration_max: f64) -> Result<BandShaper, BandError> {
     check("V_tol", v_tol, "(0, 1)", |v| v > 0.0 && v < 1.0)?;
     positive("duration_max", duration_max)?;
+    for b in bands {
+        b.check_si_damping()?;
+    }
     let mut frequencies: Vec<(f64, f64)> = bands
         .iter()
         .flat_map(|b| b.spread(FIRST_FREQUENCIES).map(move |w| (w, b.zeta)))
         .collect();
     let target = v_tol * (1.0 + SLACK);
-    let mut best = None;
+    let mut best = f64::NAN;
+    // Each round adds frequencies, so its shortest duration is at least the last one's.
+    let mut known = 0.0;
     for _ in 0..EXCHANGES {
         let (duration, amplitudes) =
-            shortest(&frequencies, target, duration_max).map_err(|e| match e {
-                Search::TooLong(best) => BandError::TooWide {
+            shortest(&frequencies, target, duration_max, known).map_err(|e| match e {
+                Search::TooLong { longest, best } => BandError::TooWide {
                     bands: bands.to_vec(),
                     v_tol,
                     duration_max,
+                    longest,
                     best,
                 },
                 Search::Solver(status) => BandError::Solver(status),
             })?;
         let shaper = merged(&frequencies, target, duration, &amplitudes)
             .map_err(|e| match e {
-                Search::TooLong(_) => unreachable!("merging has no duration limit"),
+                Search::TooLong { .. } => unreachable!("merging has no duration limit"),
                 Search::Solver(status) => BandError::Solver(status),
             })?
             .unwrap_or_else(|| on_grid(duration, &amplitudes));
@@ -215,77 +268,121 @@ pub fn design(bands: &[Band], v_tol: f64, duration_max: f64) -> Result<BandShape
             return Ok(BandShaper { shaper, v_max });
         }
         frequencies.extend(worst_frequencies(&shaper, bands, v_tol));
-        best = Some(v_max);
+        best = v_max;
+        known = duration;
     }
-    Err(BandError::Solver(format!(
-        "the exchange of frequencies did not settle: {:.6} > V_tol after {EXCHANGES} rounds",
-        best.unwrap_or(f64::NAN)
-    )))
+    Err(BandError::NotSettled { v_tol, v_max: best })
 }
 
-/// The largest residual vibration of `shaper` over `bands`, by a scan of
-/// `SCAN_FREQUENCIES` points per band.
+/// The largest residual vibration of `shaper` over `bands`: the highest of the peaks of
+/// [`peaks`], each found to full precision.
 pub fn largest_residual(shaper: &ImpulseSequence, bands: &[Band]) -> f64 {
     bands
         .iter()
-        .flat_map(|b| {
-            b.spread(SCAN_FREQUENCIES)
-                .map(|w| residual_vibration(shaper, w, b.zeta))
-        })
+        .flat_map(|b| peaks(shaper, b))
+        .map(|(_, v)| v)
         .fold(0.0, f64::max)
 }
 
-/// The peaks of `V` above `v_tol` in the scan of each band (local maxima, the band's
-/// edges included), as (rad/s, damping) pairs.
-fn worst_frequencies(shaper: &ImpulseSequence, bands: &[Band], v_tol: f64) -> Vec<(f64, f64)> {
-    let mut peaks = Vec::new();
-    for b in bands {
-        let scan: Vec<(f64, f64)> = b
-            .spread(SCAN_FREQUENCIES)
-            .map(|w| (w, residual_vibration(shaper, w, b.zeta)))
-            .collect();
-        for (i, &(w, v)) in scan.iter().enumerate() {
-            let below = |j: Option<usize>| j.and_then(|j| scan.get(j)).is_none_or(|n| n.1 <= v);
-            if v > v_tol && below(i.checked_sub(1)) && below(Some(i + 1)) {
-                peaks.push((w, b.zeta));
-            }
+/// The local maxima of `V` over `band` as (rad/s, V): found by a scan of
+/// `SCAN_FREQUENCIES` points (the band's edges included), each interior one refined by a
+/// golden-section search between its neighbours.
+fn peaks(shaper: &ImpulseSequence, band: &Band) -> Vec<(f64, f64)> {
+    let v = |w: f64| residual_vibration(shaper, w, band.zeta);
+    let scan: Vec<(f64, f64)> = band.spread(SCAN_FREQUENCIES).map(|w| (w, v(w))).collect();
+    let mut found = Vec::new();
+    for (i, &(w, here)) in scan.iter().enumerate() {
+        let (before, after) = (i.checked_sub(1).map(|j| scan[j]), scan.get(i + 1).copied());
+        let below = |n: Option<(f64, f64)>| n.is_none_or(|n| n.1 <= here);
+        if !(below(before) && below(after)) {
+            continue;
+        }
+        found.push(match (before, after) {
+            (Some(b), Some(a)) => golden_maximum(&v, b.0, a.0),
+            _ => (w, here),
+        });
+    }
+    found
+}
+
+/// The maximum of `f` on `[low, high]` (one peak inside), by golden-section search.
+fn golden_maximum(f: &impl Fn(f64) -> f64, mut low: f64, mut high: f64) -> (f64, f64) {
+    let ratio = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..PEAK_SEARCH {
+        let (c, d) = (high - ratio * (high - low), low + ratio * (high - low));
+        if f(c) > f(d) {
+            high = d;
+        } else {
+            low = c;
         }
     }
-    peaks
+    let w = 0.5 * (low + high);
+    (w, f(w))
+}
+
+/// The highest peaks of `V` above `v_tol` over each band (at most `PEAKS_PER_ROUND` per
+/// band), as (rad/s, damping) pairs.
+fn worst_frequencies(shaper: &ImpulseSequence, bands: &[Band], v_tol: f64) -> Vec<(f64, f64)> {
+    let mut chosen = Vec::new();
+    for b in bands {
+        let mut over: Vec<(f64, f64)> = peaks(shaper, b)
+            .into_iter()
+            .filter(|&(_, v)| v > v_tol)
+            .collect();
+        over.sort_by(|a, c| c.1.total_cmp(&a.1));
+        chosen.extend(over.iter().take(PEAKS_PER_ROUND).map(|&(w, _)| (w, b.zeta)));
+    }
+    chosen
 }
 
 /// Why the search for the shortest duration stopped.
 enum Search {
-    /// Even `duration_max` leaves this largest `V` above the target.
-    TooLong(f64),
+    /// Even the longest duration tried leaves this largest `V` above the target.
+    TooLong {
+        /// The longest duration tried.
+        longest: f64,
+        /// Its largest `V`.
+        best: f64,
+    },
     /// The solver's status.
     Solver(String),
 }
 
 /// The shortest grid duration whose best amplitudes keep `V <= target` at `frequencies`
-/// (pairs of rad/s and damping), with those amplitudes.
+/// (pairs of rad/s and damping), with those amplitudes; `known` is a duration the answer
+/// is known not to be shorter than (0 for none).
 fn shortest(
     frequencies: &[(f64, f64)],
     target: f64,
     duration_max: f64,
+    known: f64,
 ) -> Result<(f64, Vec<f64>), Search> {
     // Start from half a period of the highest frequency (about the shortest shaper that
-    // reduces it at all), but at most DOUBLINGS doublings below duration_max.
+    // reduces it at all), or just above what is known, and double: the grid's spacing
+    // then stays fine for the band.
     let w_high = frequencies.iter().map(|f| f.0).fold(0.0, f64::max);
-    let mut low = 0.0;
-    let mut high = (PI / w_high)
-        .max(duration_max * 0.5f64.powi(DOUBLINGS))
-        .min(duration_max);
+    let mut low = known;
+    let start = if known > 0.0 {
+        known * (1.0 + KNOWN_STEP)
+    } else {
+        PI / w_high
+    };
+    let mut high = start.min(duration_max);
+    let mut doublings = 0;
     let mut found = loop {
         let (v, amplitudes) = best_amplitudes(frequencies, &grid(high))?;
         if v <= target {
             break amplitudes;
         }
-        if high >= duration_max {
-            return Err(Search::TooLong(v));
+        if high >= duration_max || doublings == DOUBLINGS {
+            return Err(Search::TooLong {
+                longest: high,
+                best: v,
+            });
         }
         low = high;
         high = (2.0 * high).min(duration_max);
+        doublings += 1;
     };
     while high - low > DURATION_TOLERANCE * high {
         let middle = 0.5 * (low + high);
@@ -433,7 +530,9 @@ fn merged(
     if run.2 {
         centres.push(run.1 / run.0);
     }
-    let start = centres[0];
+    let Some(&start) = centres.first() else {
+        return Ok(None);
+    };
     let at = |stretch: f64| -> Result<(f64, Vec<(f64, f64)>), Search> {
         let times: Vec<f64> = centres.iter().map(|t| (t - start) * stretch).collect();
         let (v, merged) = best_amplitudes(frequencies, &times)?;

@@ -65,6 +65,9 @@ pub struct Mode {
 pub fn check(modes: &[Mode], v_tol: f64) -> Result<(), BandError> {
     for mode in modes {
         closed(mode, v_tol)?;
+        if mode.design == ShaperDesign::Si {
+            mode.band.check_si_damping()?;
+        }
     }
     Ok(())
 }
@@ -171,5 +174,13 @@ mod tests {
         assert!(err.to_string().contains("f_n = -1"), "{err}");
         assert!(check(&[mode(ShaperDesign::Si, 0.3, 0.0)], 0.05).is_ok());
         assert!(check(&[mode(ShaperDesign::Si, 0.3, 0.0)], 1.5).is_err());
+        // SI handles damping up to 0.8; the closed forms any in [0, 1).
+        let err = check(&[mode(ShaperDesign::Si, 0.3, 0.9)], 0.05).unwrap_err();
+        assert!(
+            err.to_string()
+                .contains("zeta = 0.9 is not allowed: the allowed range is [0, 0.8] for SI"),
+            "{err}"
+        );
+        assert!(check(&[mode(ShaperDesign::Kind(ShaperKind::Zv), 0.3, 0.9)], 0.05).is_ok());
     }
 }

@@ -83,7 +83,8 @@ def test_si_keeps_the_whole_band_below_v_tol_and_is_shorter_than_a_wider_ei(mast
     assert m.real("V_band") <= V_TOL * (1 + 1e-8)
     two_hump = master("InputShaper", "wide").start({"shaper": ITEMS["TwoHumpEI"], "f_n": 0.325})
     assert m.real("duration") < two_hump.real("duration")
-    assert two_hump.real("V_band") <= V_TOL  # over the default band 0.25-0.40 Hz as well
+    # Over the default band 0.25-0.40 Hz as well: its humps touch V_tol (to rounding).
+    assert two_hump.real("V_band") <= V_TOL * (1 + 1e-12)
 
 
 def test_two_zv_modes_convolve(master):
@@ -115,7 +116,7 @@ def test_a_band_too_wide_is_refused_at_exit_with_the_reason(master):
         m.start({"shaper": ITEMS["SI"], "f_low": 0.05, "f_high": 2.0, "duration_max": 20.0})
     assert "fmi2ExitInitializationMode" in str(e.value)
     text = " ".join(t for _, _, t, _ in m.errors())
-    for part in ["duration_max = 20 s", "f_high/f_low = 40.000", "narrow the band"]:
+    for part in ["duration_max = 20 s", "f_high/f_low = 40.000", "narrow the band", "the best of that duration leaves"]:
         assert part in text, text
 
 
@@ -131,10 +132,24 @@ def test_band_edges_are_set_in_any_order_and_an_upside_down_band_is_refused_at_e
     assert "f_high = 0.2" in text and "[f_low, inf) = [0.25, inf)" in text, text
 
 
-def test_tracking_refuses_band_and_two_mode_designs(master):
-    for parameters in [{"shaper": ITEMS["SI"]}, {"shaper2": ITEMS["ZV"]}]:
-        m = master()
-        with pytest.raises(FMICallException):
-            m.start({"track_frequency": True, **parameters})
-        text = " ".join(t for _, _, t, _ in m.errors())
-        assert "track_frequency" in text and "SI" in text and "shaper2" in text, text
+@pytest.mark.parametrize(
+    "parameters, named",
+    [
+        ({"shaper": ITEMS["SI"]}, "not shaper = SI over [f_low, f_high] = [0.25, 0.4] Hz"),
+        ({"shaper2": ITEMS["ZV"]}, "not shaper = ZV at f_n = 0.3153 Hz, shaper2 = ZV at f_n2 = 1 Hz"),
+    ],
+)
+def test_tracking_refuses_band_and_two_mode_designs_naming_them(master, parameters, named):
+    m = master()
+    with pytest.raises(FMICallException):
+        m.start({"track_frequency": True, **parameters})
+    text = " ".join(t for _, _, t, _ in m.errors())
+    assert "track_frequency follows the frequency of one closed-form design" in text and named in text, text
+
+
+def test_si_refuses_heavy_damping_when_set(master):
+    # Beyond zeta = 0.8 the cone program could meet V with a vanishing last impulse.
+    m = master()
+    with pytest.raises(FMICallException):
+        m.start({"shaper": ITEMS["SI"], "zeta": 0.9})
+    assert any("zeta = 0.9 is not allowed: the allowed range is [0, 0.8] for SI" in t for _, _, t, _ in m.errors())

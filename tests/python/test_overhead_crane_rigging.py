@@ -42,16 +42,15 @@ def test_the_mode_frequencies_are_the_double_pendulums(master):
 
 
 def test_the_first_mode_swings_at_f_mode1(master):
-    # Started on the first mode's shape (phi / theta from the eigenvector) at 0.01 rad,
-    # carts held (kinematic, a = 0): theta_x crosses zero every half period of f_mode1.
+    # Started with the rigging in line with the rope at 0.01 rad, carts held (kinematic,
+    # a = 0): that is close to the first mode's shape (the eigenvector's phi / theta is near
+    # 1 for a light hook), so theta_x, smoothed over the second mode's period, crosses zero
+    # every half period of f_mode1.
     m1, m2, l1, l2 = 700.0, M, L, 1.0
     mass = np.array([[(m1 + m2) * l1**2, m2 * l1 * l2], [m2 * l1 * l2, m2 * l2**2]])
     stiffness = np.diag([(m1 + m2) * G * l1, m2 * G * l2])
     w2, vectors = np.linalg.eig(np.linalg.solve(mass, stiffness))
     first = vectors[:, np.argmin(w2)]
-    # The FMU starts the rigging in line with the rope: theta_0 = phi_0 is close to the
-    # first mode (the ratio phi/theta of the mode is near 1 for a light hook), so the
-    # second mode's share is small; its period is measured on theta_x + the small part.
     assert first[1] / first[0] == pytest.approx(1.0, abs=0.1)
     m = master("OverheadCrane").start({**HOOK, "mode": MODE["kinematic"], "theta_x_0": 0.01})
     h = 0.005

@@ -6,8 +6,6 @@ both within V_tol also when the hoist rope is 15 % longer than designed, where t
 two-mode ZV does not.
 """
 
-import math
-
 import pytest
 
 import two_mode
@@ -44,7 +42,8 @@ def test_a_shaper_for_mode_1_alone_leaves_the_second_mode(runs, rig):
 @pytest.mark.parametrize("rig", list(two_mode.RIGS))
 @pytest.mark.parametrize("rope", list(two_mode.ROPES))
 def test_si_over_both_bands_holds_both_modes_within_v_tol(runs, rig, rope):
-    # Each mode moves by -6.5 % with the rope 15 % longer: inside the +-10 % bands.
+    # With the rope 15 % longer the modes move by -5.0 % and -1.8 % (10 % hook) and by
+    # -4.0 % and -2.9 % (30 % hook): inside the +-10 % bands.
     assert max(percentages(runs, rig, "SI both bands", rope)) <= 100 * two_mode.V_TOL
 
 
@@ -59,9 +58,11 @@ def test_with_the_rope_15_percent_longer_si_beats_the_two_mode_zv_three_times(ru
     assert durations["SI both bands"] > durations["ZV both modes"]
 
 
-def test_the_design_modes_are_the_cranes(runs):
-    # 10 % hook on 1 m: 0.2690 and 1.9376 Hz; 30 % hook on 2 m: 0.2425 and 0.9541 Hz.
+def test_the_shapers_are_designed_for_the_cranes_modes(runs):
+    # 10 % hook on 1 m: 0.2690 and 1.9376 Hz; 30 % hook on 2 m: 0.2425 and 0.9541 Hz; the
+    # two-mode ZV lasts the sum of their half periods.
     expected = {"hook 10 %, rigging 1 m": (0.2690, 1.9376), "hook 30 %, rigging 2 m": (0.2425, 0.9541)}
     for case, run in runs.items():
         assert run.modes == pytest.approx(expected[case.rig], abs=1e-4)
-        assert math.isfinite(run.duration)
+        if case.design == "ZV both modes":
+            assert run.duration == pytest.approx(0.5 / run.modes[0] + 0.5 / run.modes[1], rel=1e-12)
