@@ -389,6 +389,54 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// GetRealOutputDerivatives (the API function `name`): the `orders[k]`-th derivative of
+    /// Real output `vrs[k]` into `out[k]`, every request checked before any is answered.
+    pub fn output_derivatives(
+        &mut self,
+        name: &str,
+        vrs: &[ValueReference],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> CallResult {
+        let max = M::INTERFACE.max_output_derivative_order;
+        if max == 0 {
+            return Err(CallError::Error(format!(
+                "{name}: not provided (maxOutputDerivativeOrder=\"0\")"
+            )));
+        }
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let v = Self::variable(name, vr, &[BaseType::Real])?;
+            if v.causality != Causality::Output {
+                return Err(CallError::Error(format!(
+                    "{name}: {} is not an output",
+                    v.name
+                )));
+            }
+            if !(1..=max).contains(&order) {
+                return Err(CallError::Error(format!(
+                    "{name}: order = {order} for {} is not provided: the allowed orders are 1 to {max} (maxOutputDerivativeOrder)",
+                    v.name
+                )));
+            }
+        }
+        let model =
+            self.now.model.as_ref().ok_or_else(|| {
+                CallError::Error(format!("{name}: the model was not initialized"))
+            })?;
+        for ((slot, &vr), &order) in out.iter_mut().zip(vrs).zip(orders) {
+            *slot = model
+                .output_derivative(&self.now.values, vr, order)
+                .map_err(|why| {
+                    let v = Self::variable(name, vr, &[BaseType::Real]).map(|v| v.name);
+                    CallError::Error(format!(
+                        "{name}: the derivative of order {order} of {} is not available: {why}",
+                        v.unwrap_or("?")
+                    ))
+                })?;
+        }
+        Ok(())
+    }
+
     /// DoStep (the API function `name`) from `t` over `h`.
     pub fn do_step(&mut self, name: &str, t: f64, h: f64) -> CallResult {
         let now = self.now.time;

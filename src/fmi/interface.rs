@@ -455,6 +455,11 @@ pub struct Interface {
     pub default_experiment: DefaultExperiment,
     /// Whether the FMU extrapolates inputs from fmi2SetRealInputDerivatives.
     pub can_interpolate_inputs: bool,
+    /// The highest order of output derivatives [`Model::output_derivative`] gives
+    /// (fmi2GetRealOutputDerivatives, fmi3GetOutputDerivatives); 0 for none.
+    ///
+    /// [`Model::output_derivative`]: super::Model::output_derivative
+    pub max_output_derivative_order: i32,
     /// The FMI 2.0 GUID and the FMI 3.0 instantiation token, each computed from its model
     /// description on first use (write `TokenCache::new()`).
     pub tokens: TokenCache,

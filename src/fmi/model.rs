@@ -1,6 +1,6 @@
 //! What a model provides to the export layer.
 
-use super::interface::Interface;
+use super::interface::{Interface, ValueReference};
 use super::snapshot::{SnapshotError, StateReader, StateWriter};
 use super::values::Values;
 use crate::validation::RangeError;
@@ -72,6 +72,18 @@ pub trait Model: Clone + Sized + 'static {
     /// Advance the model from `t` to `t + h`. The inputs are the values in `values`,
     /// held constant over the step or extrapolated along their slopes.
     fn do_step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError>;
+
+    /// The `order`-th time derivative (1 ..= the interface's `max_output_derivative_order`)
+    /// of the Real output `vr` at the current time and inputs, or `Err` with the reason
+    /// where this model cannot give it now. By default there are none.
+    fn output_derivative(
+        &self,
+        _values: &Values,
+        _vr: ValueReference,
+        _order: i32,
+    ) -> Result<f64, String> {
+        Err("this FMU gives no output derivatives".into())
+    }
 
     /// Write the dynamic state (what [`Model::initialize`] does not rebuild).
     fn save(&self, out: &mut StateWriter);

@@ -280,20 +280,13 @@ macro_rules! export_fmu {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _value: *mut fmi2Real,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                order: *const fmi2Integer,
+                value: *mut fmi2Real,
             ) -> fmi2Status {
                 // SAFETY: see the module comment.
-                unsafe {
-                    ffi::not_provided::<M>(
-                        c,
-                        Function::GetRealOutputDerivatives,
-                        "fmi2GetRealOutputDerivatives",
-                        "not provided (maxOutputDerivativeOrder=\"0\")",
-                    )
-                }
+                unsafe { ffi::get_real_output_derivatives::<M>(c, vr, n, order, value) }
             }
 
             #[no_mangle]

@@ -8,7 +8,7 @@
 
 use super::state_machine::Function;
 use super::sys::*;
-use crate::fmi::c_api::{self, category_names, out, slice};
+use crate::fmi::c_api::{self, category_names, out, slice, slice_mut};
 use crate::fmi::instance::{CallError, Instance, Status};
 use crate::fmi::interface::{BaseType, FmiVersion, ValueReference};
 use crate::fmi::logging::{self, Defaults, Logger, Sink};
@@ -438,6 +438,26 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
         let orders = slice(order, n, NAME, "order[]")?;
         let slopes = slice(value, n, NAME, "value[]")?;
         i.set_input_derivatives(vrs, orders, slopes)
+    })
+}
+
+/// fmi2GetRealOutputDerivatives.
+///
+/// # Safety
+/// `vr`, `order` and `value` must point to `n` elements when `n > 0`.
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const NAME: &str = "fmi2GetRealOutputDerivatives";
+    status::<M>(c, Function::GetRealOutputDerivatives, NAME, |i| {
+        let vrs: &[ValueReference] = slice(vr, n, NAME, "vr[]")?;
+        let orders = slice(order, n, NAME, "order[]")?;
+        let values = slice_mut(value, n, NAME, "value[]")?;
+        i.output_derivatives(NAME, vrs, orders, values)
     })
 }
 

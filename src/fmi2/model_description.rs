@@ -74,7 +74,10 @@ fn co_simulation(w: &mut Xml, interface: &Interface) {
             flag("needsExecutionTool", false),
             flag("canHandleVariableCommunicationStepSize", true),
             flag("canInterpolateInputs", interface.can_interpolate_inputs),
-            attr("maxOutputDerivativeOrder", 0),
+            attr(
+                "maxOutputDerivativeOrder",
+                interface.max_output_derivative_order,
+            ),
             flag("canRunAsynchronuously", false),
             flag("canBeInstantiatedOnlyOncePerProcess", false),
             flag("canNotUseMemoryManagementFunctions", true),

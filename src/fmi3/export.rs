@@ -478,13 +478,18 @@ macro_rules! export_fmu3 {
                 _sensitivity: *mut fmi3Float64,
                 _n_sensitivity: usize
             ) "not provided (providesAdjointDerivatives=\"false\")");
-            $crate::__fmi3_not_provided!(fmi3GetOutputDerivatives(
-                _vr: *const fmi3ValueReference,
-                _n: usize,
-                _orders: *const fmi3Int32,
-                _values: *mut fmi3Float64,
-                _n_values: usize
-            ) "not provided (maxOutputDerivativeOrder=\"0\")");
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetOutputDerivatives(
+                instance: fmi3Instance,
+                vr: *const fmi3ValueReference,
+                n: usize,
+                orders: *const fmi3Int32,
+                values: *mut fmi3Float64,
+                n_values: usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::get_output_derivatives::<M>(instance, vr, n, orders, values, n_values) }
+            }
             $crate::__fmi3_not_provided!(fmi3GetIntervalDecimal(
                 _vr: *const fmi3ValueReference,
                 _n: usize,

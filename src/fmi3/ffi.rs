@@ -512,6 +512,28 @@ pub unsafe fn not_provided<M: Model>(c: fmi3Instance, name: &str, why: &str) -> 
     c_api::not_provided::<M>(c, Function::NotProvided.allowed(), name, why).into()
 }
 
+/// fmi3GetOutputDerivatives.
+///
+/// # Safety
+/// `vr`, `orders` and `values` must point to `n` elements when `n > 0`.
+pub unsafe fn get_output_derivatives<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    n: usize,
+    orders: *const fmi3Int32,
+    values: *mut fmi3Float64,
+    n_values: usize,
+) -> fmi3Status {
+    const NAME: &str = "fmi3GetOutputDerivatives";
+    status::<M>(c, Function::GetOutputDerivatives, NAME, |i| {
+        scalars(NAME, n, n_values)?;
+        let vrs = slice(vr, n, NAME, "valueReferences[]")?;
+        let orders = slice(orders, n, NAME, "orders[]")?;
+        let out = slice_mut(values, n, NAME, "values[]")?;
+        i.output_derivatives(NAME, vrs, orders, out)
+    })
+}
+
 /// fmi3DoStep: the step, then the out-arguments (no event, no early return, no request to
 /// terminate; lastSuccessfulTime is where the instance is, also after fmi3Discard).
 ///

@@ -65,7 +65,10 @@ fn co_simulation(w: &mut Xml, interface: &Interface) {
             flag("providesDirectionalDerivatives", false),
             flag("providesAdjointDerivatives", false),
             flag("canHandleVariableCommunicationStepSize", true),
-            attr("maxOutputDerivativeOrder", 0),
+            attr(
+                "maxOutputDerivativeOrder",
+                interface.max_output_derivative_order,
+            ),
             flag("providesIntermediateUpdate", false),
             flag("mightReturnEarlyFromDoStep", false),
             flag("canReturnEarlyAfterIntermediateUpdate", false),

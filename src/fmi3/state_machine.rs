@@ -29,6 +29,8 @@ pub enum Function {
     FmuState,
     /// fmi3DoStep
     DoStep,
+    /// fmi3GetOutputDerivatives
+    GetOutputDerivatives,
     /// What the model description declares absent (event mode, clocks, derivatives,
     /// configuration mode, per-element dependencies, model exchange and scheduled
     /// execution functions): answered with fmi3Error and a message saying so.
@@ -52,6 +54,10 @@ impl Function {
             Function::GetValues => READABLE,
             Function::SetValues => WRITABLE,
             Function::DoStep => Mask::of(&[StepComplete]),
+            // As fmi2GetRealOutputDerivatives: once the model has stepped or failed.
+            Function::GetOutputDerivatives => {
+                Mask::of(&[StepComplete, StepFailed, Terminated, Error])
+            }
         }
     }
 }

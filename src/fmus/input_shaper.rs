@@ -2,7 +2,7 @@
 
 use crate::fmi::{
     DefaultExperiment, EnumerationItem, EnumerationType, Interface, Model, ModelError,
-    SnapshotError, StateReader, StateWriter, TokenCache, Unit, Values, Variable,
+    SnapshotError, StateReader, StateWriter, TokenCache, Unit, ValueReference, Values, Variable,
 };
 use crate::instant;
 use crate::shaping::band::{largest_residual, Band, BandError};
@@ -239,6 +239,7 @@ static INTERFACE: Interface = Interface {
         step_size: 0.01,
     },
     can_interpolate_inputs: true,
+    max_output_derivative_order: 1,
     tokens: TokenCache::new(),
 };
 
@@ -485,6 +486,30 @@ impl Model for InputShaper {
         values.set_real(vr::V_DESIGN, self.summary.v_design);
         values.set_real(vr::I_5, self.summary.i_5);
         values.set_real(vr::V_BAND, self.summary.v_band);
+    }
+
+    /// y' = sum_i A_i u'(t - t_i) with fixed delays, from the inputs' slopes (the current
+    /// one set by fmi2SetRealInputDerivatives, the delayed ones recorded with their pieces);
+    /// the shortfall is then constant. With tracking delays it is not provided.
+    fn output_derivative(
+        &self,
+        values: &Values,
+        vr: ValueReference,
+        _order: i32,
+    ) -> Result<f64, String> {
+        match (&self.filter, vr) {
+            (Filter::Fixed { x, .. }, vr::Y_X) => {
+                Ok(x.output_rate(self.time, values.slope(vr::U_X)))
+            }
+            (Filter::Fixed { y, .. }, vr::Y_Y) => {
+                Ok(y.output_rate(self.time, values.slope(vr::U_Y)))
+            }
+            (Filter::Fixed { .. }, vr::SHORTFALL_X | vr::SHORTFALL_Y) => Ok(0.0),
+            (Filter::Tracking { .. }, _) => {
+                Err("not provided with track_frequency, whose delays change with f_n_in".into())
+            }
+            _ => Err("not a continuous output".into()),
+        }
     }
 
     fn do_step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError> {

@@ -4,9 +4,9 @@
 
 use crate::fmi::{
     DefaultExperiment, Interface, Model, ModelError, SnapshotError, StateReader, StateWriter,
-    TokenCache, Unit, Values, Variable,
+    TokenCache, Unit, ValueReference, Values, Variable,
 };
-use crate::profile::{Hoist, HoistParams, Profile, ProfileParams};
+use crate::profile::{Hoist, HoistParams, Profile, ProfileParams, Sample};
 
 /// Value references of the MotionProfile FMU (their positions in [`VARIABLES`]).
 pub mod vr {
@@ -117,6 +117,7 @@ static INTERFACE: Interface = Interface {
         step_size: 0.01,
     },
     can_interpolate_inputs: false,
+    max_output_derivative_order: 2,
     tokens: TokenCache::new(),
 };
 
@@ -187,6 +188,35 @@ impl Model for MotionProfile {
             values.set_real(vr, value);
         }
         values.set_boolean(vr::DONE, self.profile.is_done(self.time));
+    }
+
+    /// The references' derivatives in closed form: a position's are its velocity and
+    /// acceleration, a velocity's its acceleration and 0, an acceleration's 0 (it is
+    /// constant between corners); the rope speed's follow its cosine blends.
+    fn output_derivative(
+        &self,
+        _values: &Values,
+        vr: ValueReference,
+        order: i32,
+    ) -> Result<f64, String> {
+        let [x, y] = self.profile.sample(self.time);
+        let rope = self.hoist.sample(self.time);
+        let [jerk, snap] = self.hoist.higher_derivatives(self.time);
+        let axis = |s: &Sample, level: usize| {
+            let chain = [s.position, s.velocity, s.acceleration, 0.0, 0.0];
+            chain[level + order as usize]
+        };
+        Ok(match vr {
+            vr::X_REF => axis(&x, 0),
+            vr::Y_REF => axis(&y, 0),
+            vr::V_X_REF => axis(&x, 1),
+            vr::V_Y_REF => axis(&y, 1),
+            vr::A_X_REF => axis(&x, 2),
+            vr::A_Y_REF => axis(&y, 2),
+            vr::L_DOT_REF => [rope.acceleration, jerk][order as usize - 1],
+            vr::L_DDOT_REF => [jerk, snap][order as usize - 1],
+            _ => return Err("not a continuous output".into()),
+        })
     }
 
     fn do_step(&mut self, values: &Values, t: f64, h: f64) -> Result<(), ModelError> {

@@ -301,6 +301,7 @@ static INTERFACE: Interface = Interface {
         step_size: 0.01,
     },
     can_interpolate_inputs: true,
+    max_output_derivative_order: 0,
     tokens: TokenCache::new(),
 };
 

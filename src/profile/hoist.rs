@@ -119,6 +119,29 @@ impl Hoist {
         }
     }
 
+    /// The rope speed's second and third derivatives at `t` (\[m/s^3\], \[m/s^4\]): those
+    /// of the cosine blends, zero outside them.
+    pub fn higher_derivatives(&self, t: f64) -> [f64; 2] {
+        let v = self.sign * self.speed;
+        let [up_2, up_3] = self.blend_derivatives(t - self.begin);
+        let [down_2, down_3] = self.blend_derivatives(t - self.end);
+        [v * (up_2 - down_2), v * (up_3 - down_3)]
+    }
+
+    /// The second and third derivatives of the blend centred at 0, at time `x` from its
+    /// centre: `(pi^2 / 2 B^2) cos(pi u)` and `-(pi^3 / 2 B^3) sin(pi u)` inside the blend
+    /// of length `B`, zero outside (where the blend is constant).
+    fn blend_derivatives(&self, x: f64) -> [f64; 2] {
+        let half = 0.5 * self.blend;
+        if x >= half || x <= -half {
+            return [0.0; 2];
+        }
+        let u = (x + half) / self.blend;
+        let (s, c) = math::sin_cos(PI * u);
+        let k = PI / self.blend;
+        [0.5 * k * k * c, -0.5 * k * k * k * s]
+    }
+
     /// A blend centred at 0, at time `x` from its centre: its value (0 before, 1 after),
     /// its rate and its integral from the start of the move (so `area` grows by 1 a
     /// second after the blend, and is `x` there since the blend is symmetric).
@@ -150,6 +173,31 @@ mod tests {
             ..HoistParams::default()
         })
         .unwrap()
+    }
+
+    #[test]
+    fn the_higher_derivatives_are_those_of_the_acceleration() {
+        // Central differences (step 1e-6 s) of l_ddot_ref and of the jerk, inside both
+        // blends (4.9-5.1 s, 7.9-8.1 s), match to 1e-5 relative; outside they are 0.
+        let h = study_hoist();
+        let d = 1e-6;
+        for t in [4.93, 5.0, 5.07, 7.95, 8.02] {
+            let [jerk, snap] = h.higher_derivatives(t);
+            let fd_jerk = (h.sample(t + d).acceleration - h.sample(t - d).acceleration) / (2.0 * d);
+            let fd_snap =
+                (h.higher_derivatives(t + d)[0] - h.higher_derivatives(t - d)[0]) / (2.0 * d);
+            assert!(
+                (jerk - fd_jerk).abs() <= 1e-5 * jerk.abs().max(1.0),
+                "{t}: {jerk} vs {fd_jerk}"
+            );
+            assert!(
+                (snap - fd_snap).abs() <= 1e-5 * snap.abs().max(1.0),
+                "{t}: {snap} vs {fd_snap}"
+            );
+        }
+        for t in [4.8, 6.0, 8.2] {
+            assert_eq!(h.higher_derivatives(t), [0.0, 0.0]);
+        }
     }
 
     #[test]

@@ -65,6 +65,22 @@ impl DelayLine {
             })
             .sum()
     }
+
+    /// y'(t) = sum_i A_i u'(t - t_i), where `current` is the input's slope at `t` itself:
+    /// the time derivative of [`output`](Self::output) between the input's pieces' and
+    /// the delayed pieces' starts.
+    pub fn output_rate(&self, t: f64, current: f64) -> f64 {
+        self.shaper
+            .iter()
+            .map(|(a, delay)| {
+                a * if delay == 0.0 {
+                    current
+                } else {
+                    self.history.slope_at(t - delay)
+                }
+            })
+            .sum()
+    }
 }
 
 #[cfg(test)]

@@ -122,6 +122,18 @@ impl InputHistory {
         self.value_before(after, s)
     }
 
+    /// The input's rate of change at an earlier time `s`: the slope of the piece that holds
+    /// there (0 before the first piece, where the input rested).
+    pub fn slope_at(&self, s: f64) -> f64 {
+        let after = self
+            .pieces
+            .partition_point(|p| p.start <= s + instant_tolerance(s));
+        match after {
+            0 => 0.0,
+            k => self.pieces[k - 1].slope,
+        }
+    }
+
     /// [`at`](Self::at), searching from `cursor` (an absolute piece index where the last
     /// search of this query stream ended) and leaving it where this one ends. The same
     /// piece as the binary search of `at`, found in O(1) while queries move forward.

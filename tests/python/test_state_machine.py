@@ -73,7 +73,7 @@ TABLE = {
     "fmi2DeSerializeFMUstate":         (ok,  ok,  ok,  ok,  ok,  ok),
     "fmi2GetDirectionalDerivative":    (Er,  Er,  Er,  Er,  Er,  Er),  # not provided
     "fmi2SetRealInputDerivatives":     (ok,  ok,  ok,  Er,  Er,  Er),
-    "fmi2GetRealOutputDerivatives":    (Er,  Er,  Er,  Er,  Er,  Er),  # not provided
+    "fmi2GetRealOutputDerivatives":    (Er,  Er,  ok,  ok,  ok,  ok),
     "fmi2DoStep":                      (Er,  Er,  ok,  Er,  Er,  Er),
     "fmi2CancelStep":                  (Er,  Er,  Er,  Er,  Er,  Er),  # never a pending step
     "fmi2GetStatus":                   (Er,  Er,  Di,  Di,  Di,  Er),  # fmi2DoStepStatus
@@ -82,8 +82,12 @@ TABLE = {
     "fmi2GetBooleanStatus":            (Er,  Er,  ok,  ok,  ok,  Er),  # fmi2Terminated
     "fmi2GetStringStatus":             (Er,  Er,  Di,  Di,  Di,  Er),  # fmi2PendingStatus
 }  # fmt: skip
-# MotionProfile has no inputs and declares canInterpolateInputs="false".
-EXCEPTIONS = {("MotionProfile", "fmi2SetRealInputDerivatives"): (Er,) * 6}
+# MotionProfile has no inputs and declares canInterpolateInputs="false"; OverheadCrane gives
+# no output derivatives (maxOutputDerivativeOrder="0").
+EXCEPTIONS = {
+    ("MotionProfile", "fmi2SetRealInputDerivatives"): (Er,) * 6,
+    ("OverheadCrane", "fmi2GetRealOutputDerivatives"): (Er,) * 6,
+}
 
 
 def expected(fmu, call, state):
