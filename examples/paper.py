@@ -129,12 +129,15 @@ def start(slave, parameters):
         raise StudyError(f"{slave.path.name} refused its parameters: {said}") from None
 
 
-def simulate(case, f_n=F_N_DESIGN, stop_time=STOP_TIME, extra=None, fmu_dir=None):
+def simulate(case, f_n=F_N_DESIGN, stop_time=STOP_TIME, extra=None, fmu_dir=None, h=H, forward=False):
     """Run `case` with a fixed-step Gauss-Seidel master: profile, then shaper, then crane.
 
     `extra` adds parameters per FMU ({"MotionProfile": {...}, "InputShaper": {...},
     "OverheadCrane": {...}}, name -> value); `fmu_dir` holds the .fmu files (default
-    target/fmu)."""
+    target/fmu); `h` is the communication step; with `forward` the master also passes each
+    output's first derivative on (fmi2GetRealOutputDerivatives to
+    fmi2SetRealInputDerivatives), so the shaper and the crane extrapolate their inputs
+    over the step instead of holding them."""
     extra = extra or {}
     profile = load("MotionProfile", "profile", fmu_dir)
     shaper = load("InputShaper", "shaper", fmu_dir)
@@ -145,7 +148,7 @@ def simulate(case, f_n=F_N_DESIGN, stop_time=STOP_TIME, extra=None, fmu_dir=None
         start(shaper, {"shaper": SHAPER_ITEMS[case.shaper], "f_n": f_n, **extra.get("InputShaper", {})})
         start(crane, {"mode": DRIVES[case.drive], "l": case.l, "m": case.m, **extra.get("OverheadCrane", {})})
         try:
-            return record(case, profile, shaper, crane, stop_time)
+            return record(case, profile, shaper, crane, stop_time, h, forward)
         except FMICallException:
             # A step refused (fmi2Discard or fmi2Error): the FMU's own words.
             for s in slaves:
@@ -158,7 +161,7 @@ def simulate(case, f_n=F_N_DESIGN, stop_time=STOP_TIME, extra=None, fmu_dir=None
             s.close()
 
 
-def record(case, profile, shaper, crane, stop_time):
+def record(case, profile, shaper, crane, stop_time, h=H, forward=False):
     kinematic = case.drive == "kinematic"
     # Position mode shapes the position reference, kinematic mode the acceleration.
     source = ["a_x_ref", "a_y_ref"] if kinematic else ["x_ref", "y_ref"]
@@ -172,26 +175,31 @@ def record(case, profile, shaper, crane, stop_time):
     rope = ([profile.vr["l_dot_ref"]], [crane.vr["l_dot"]]) if profile.real("hoist_change") != 0.0 else None
     # The profile starts at t = 0; the shaper lengthens it by its duration.
     reference_end = profile.real("duration") + shaper.real("duration")
-    n = int(round(stop_time / H))
-    time = np.arange(n + 1) * H
+    n = int(round(stop_time / h))
+    time = np.arange(n + 1) * h
     reference = np.empty((n + 1, 2))
     out = np.empty((n + 1, 4))
-    fmi2 = _fmi2_calls((profile, shaper, crane))
+    fmi2 = None if forward else _fmi2_calls((profile, shaper, crane))
     if fmi2 is not None:
-        _record_fmi2(fmi2, (p_out, s_in, s_out, c_in, c_out), rope, time.tolist(), reference, out)
+        _record_fmi2(fmi2, (p_out, s_in, s_out, c_in, c_out), rope, time.tolist(), reference, out, h)
     else:
+        first = [1, 1]
         for k, t in enumerate(time):
             u = profile.slave.getReal(p_out)
             shaper.slave.setReal(s_in, u)
+            if forward:
+                shaper.slave.setRealInputDerivatives(s_in, first, profile.slave.getRealOutputDerivatives(p_out, first))
             y = shaper.slave.getReal(s_out)
             crane.slave.setReal(c_in, y)
+            if forward:
+                crane.slave.setRealInputDerivatives(c_in, first, shaper.slave.getRealOutputDerivatives(s_out, first))
             if rope:
                 crane.slave.setReal(rope[1], profile.slave.getReal(rope[0]))
             reference[k] = y
             out[k] = crane.slave.getReal(c_out)
             if k < n:
                 for s in (profile, shaper, crane):
-                    s.slave.doStep(t, H)
+                    s.slave.doStep(t, h)
     return Run(case, time, reference, out[:, :2], out[:, 2:], reference_end)
 
 
@@ -220,7 +228,7 @@ def _fmi2_calls(slaves):
     return calls
 
 
-def _record_fmi2(calls, vrs, rope, times, reference, out):
+def _record_fmi2(calls, vrs, rope, times, reference, out, h):
     """record's loop through the raw calls: the same FMI calls in the same order with the
     same values, the outputs read straight into `reference` and `out`; a call returning
     fmi2Discard or worse raises FMICallException as fmpy does, the next call not made.
@@ -260,11 +268,11 @@ def _record_fmi2(calls, vrs, rope, times, reference, out):
         if (status := get_c(cc, c_out, n_co, out_at + k * out_row)) > 1:
             raise FMICallException("fmi2GetReal", status)
         if k < last:
-            if (status := step_p(cp, t, H, 1)) > 1:
+            if (status := step_p(cp, t, h, 1)) > 1:
                 raise FMICallException("fmi2DoStep", status)
-            if (status := step_s(cs, t, H, 1)) > 1:
+            if (status := step_s(cs, t, h, 1)) > 1:
                 raise FMICallException("fmi2DoStep", status)
-            if (status := step_c(cc, t, H, 1)) > 1:
+            if (status := step_c(cc, t, h, 1)) > 1:
                 raise FMICallException("fmi2DoStep", status)
 
 

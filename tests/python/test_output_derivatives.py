@@ -121,3 +121,22 @@ def test_fmi3_gives_the_same_derivatives(tmp_path):
     finally:
         slave.terminate()
         slave.freeInstance()
+
+
+def test_forwarded_derivatives_make_the_pd_crane_independent_of_the_step(master):
+    # The paper's ZV case on the PD drive: held over each step, the shaped position
+    # reference gives a residual that depends on the communication step (1.33e-2 deg at
+    # 10 ms, 2.26e-2 at 20 ms, 1.90e-2 at the step that divides the tap spacing: 30 % and
+    # 19 % off). With the
+    # master forwarding each output's derivative (profile -> shaper -> crane), the crane
+    # extrapolates the reference over the step and every step gives the continuous answer,
+    # 1.90e-2 deg, within 1 %.
+    import paper
+
+    case = paper.Case("ZV", "PD", 2.5, 7000.0)
+    reference = paper.simulate(case, h=paper.H, forward=True).metrics(0)["residual"]
+    for h in (0.01, 0.02):
+        held = paper.simulate(case, h=h).metrics(0)["residual"]
+        forwarded = paper.simulate(case, h=h, forward=True).metrics(0)["residual"]
+        assert forwarded == pytest.approx(reference, rel=0.01), h
+        assert abs(held / reference - 1) > 0.15, h
