@@ -14,14 +14,13 @@ residual swing, the carts' final velocity and their final position error.
     .venv/bin/python examples/hoisting.py [--out target/paper]
 """
 
-import csv
 import math
 import sys
 from dataclasses import dataclass
 
 import numpy as np
 
-from paper import SHAPER_ITEMS, G, front_door, load, parallel, start
+from paper import SHAPER_ITEMS, G, front_door, load, parallel, start, write_rows
 
 L_START, L_END = 2.5, 1.9
 HOIST_SPEED = 0.2  # m/s, rope shortening
@@ -183,18 +182,6 @@ def table(runs):
     return rows
 
 
-def write(rows, out):
-    with open(out / "hoisting.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    lines = ["| " + " | ".join(rows[0]) + " |", "|" + "---|" * len(rows[0])]
-    lines += ["| " + " | ".join(str(v) for v in r.values()) + " |" for r in rows]
-    text = "\n".join(lines) + "\n"
-    (out / "hoisting.md").write_text(text)
-    return text
-
-
 def plot(runs, out):
     import matplotlib
 
@@ -220,7 +207,7 @@ def plot(runs, out):
 def report(out):
     """Simulate every case, print and write the table, draw the figure."""
     runs = study()
-    print(write(table(runs), out))
+    print(write_rows(table(runs), out, "hoisting"))
     plot(runs, out)
     print(f"wrote {out / 'hoisting.csv'}, {out / 'hoisting.md'} and {out / 'hoisting.png'}")
 

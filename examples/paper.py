@@ -476,16 +476,18 @@ def table(runs):
     return rows
 
 
-def write_tables(rows, out):
-    with open(out / "results.csv", "w", newline="") as f:
+def write_rows(rows, out, stem):
+    """The rows (dicts with the same keys) as `out/stem.csv` and as a Markdown table in
+    `out/stem.md`; returns the Markdown."""
+    with open(out / f"{stem}.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
-    header = "| " + " | ".join(rows[0]) + " |"
-    lines = [header, "|" + "---|" * len(rows[0])]
+    lines = ["| " + " | ".join(rows[0]) + " |", "|" + "---|" * len(rows[0])]
     lines += ["| " + " | ".join(str(v) for v in r.values()) + " |" for r in rows]
-    (out / "results.md").write_text("\n".join(lines) + "\n")
-    return "\n".join(lines)
+    text = "\n".join(lines) + "\n"
+    (out / f"{stem}.md").write_text(text)
+    return text
 
 
 def sensitivity(shaper, ratio):
@@ -572,7 +574,7 @@ def report(out):
     """Simulate the paper's cases, print and write the table, draw the figures. Returns
     the study's timing (see `timing`) as text."""
     result = run_study()
-    print(write_tables(table(result.runs), out))
+    print(write_rows(table(result.runs), out, "results"))
     plot(result.runs, out)
     print(f"\nwrote {out / 'results.csv'}, {out / 'results.md'} and the plots in {out}\n")
     return timing(result)

@@ -16,14 +16,13 @@ percentage of the unshaped run on the same plant, and the shaper's duration.
     .venv/bin/python examples/two_mode.py [--out target/paper]
 """
 
-import csv
 import math
 import sys
 from dataclasses import dataclass
 
 import numpy as np
 
-from paper import SHAPER_ITEMS, front_door, load, parallel, start
+from paper import SHAPER_ITEMS, front_door, load, parallel, start, write_rows
 
 RIGS = {"hook 10 %, rigging 1 m": (700.0, 1.0), "hook 30 %, rigging 2 m": (2100.0, 2.0)}
 KINEMATIC = 3  # OverheadCrane `mode` item
@@ -152,18 +151,6 @@ def table(runs):
     return rows
 
 
-def write(rows, out):
-    with open(out / "two_mode.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    lines = ["| " + " | ".join(rows[0]) + " |", "|" + "---|" * len(rows[0])]
-    lines += ["| " + " | ".join(str(v) for v in r.values()) + " |" for r in rows]
-    text = "\n".join(lines) + "\n"
-    (out / "two_mode.md").write_text(text)
-    return text
-
-
 def plot(runs, out):
     import matplotlib
 
@@ -191,7 +178,7 @@ def plot(runs, out):
 def report(out):
     """Simulate every case, print and write the table, draw the figure."""
     runs = study()
-    print(write(table(runs), out))
+    print(write_rows(table(runs), out, "two_mode"))
     plot(runs, out)
     print(f"wrote {out / 'two_mode.csv'}, {out / 'two_mode.md'} and {out / 'two_mode.png'}")
 

@@ -25,8 +25,13 @@ pub struct RopeAngles {
 impl RopeAngles {
     /// The angles of coordinates (or a state) `q`: `theta_x = q[2]`, `theta_y = q[3]`.
     pub fn of(q: &[f64]) -> Self {
-        let (sx, cx) = math::sin_cos(q[2]);
-        let (sy, cy) = math::sin_cos(q[3]);
+        Self::new(q[2], q[3])
+    }
+
+    /// The sines and cosines of the angle pair `(a_x, a_y)`.
+    pub fn new(a_x: f64, a_y: f64) -> Self {
+        let (sx, cx) = math::sin_cos(a_x);
+        let (sy, cy) = math::sin_cos(a_y);
         Self { sx, cx, sy, cy }
     }
 

@@ -377,15 +377,21 @@ mod tests {
         }
     }
 
-    /// `|dE/dt - (F_x x' + F_y y' - T_rope l')|` relative to the sum of the terms' sizes,
-    /// with `dE/dt` a fourth-order central difference (step 1e-4 s) of `e(dt)`, the energy
-    /// along the state derivative, and the forces and the tension from `o`.
-    fn balance_residual(
-        e: impl Fn(f64) -> f64,
+    /// `|dE/dt - (F_x x' + F_y y' - T_rope l')|` relative to the sum of the terms' sizes at
+    /// state `s` with rates `s_dot`, the rope starting at `l` under `inputs`: `dE/dt` a
+    /// fourth-order central difference (step 1e-4 s) of `energy` along the rates and the
+    /// prescribed rope, the forces and the tension from `o`, the carts' `velocities`.
+    fn balance_residual<const N: usize>(
+        (s, s_dot): (&[f64; N], &[f64; N]),
+        energy: impl Fn(&Rope, &[f64; N]) -> f64,
+        (l, inputs): (f64, &DriveInputs),
         o: &Outputs,
         velocities: [f64; 2],
-        inputs: &DriveInputs,
     ) -> f64 {
+        let e = |dt: f64| {
+            let moved: [f64; N] = std::array::from_fn(|i| s[i] + s_dot[i] * dt);
+            energy(&Rope::during_step(l, inputs, dt), &moved)
+        };
         let d = 1e-4;
         let de_dt = (8.0 * (e(d) - e(-d)) - (e(2.0 * d) - e(-2.0 * d))) / (12.0 * d);
         let terms = [
@@ -425,18 +431,13 @@ mod tests {
             v.extend_from_slice(&s);
             v.extend_from_slice(&[0.0, l]);
             crane.restore(&v).unwrap();
-            let rope = |dt: f64| Rope::during_step(l, &inputs, dt);
-            let s_dot = crane.derivative(&rope(0.0), &s, &inputs.value);
-            let e = |dt: f64| {
-                let moved: State = std::array::from_fn(|i| s[i] + s_dot[i] * dt);
-                energy(crane.params(), &rope(dt), &moved)
-            };
-            let velocities = [s[4], s[5]];
+            let s_dot = crane.derivative(&Rope::during_step(l, &inputs, 0.0), &s, &inputs.value);
             worst = worst.max(balance_residual(
-                e,
+                (&s, &s_dot),
+                |rope, moved| energy(crane.params(), rope, moved),
+                (l, &inputs),
                 &crane.outputs(&inputs),
-                velocities,
-                &inputs,
+                [s[4], s[5]],
             ));
         }
         worst
@@ -482,18 +483,14 @@ mod tests {
             v.extend_from_slice(&[s[0], s[1], s[2], s[3], s[6], s[7], s[8], s[9]]);
             v.extend_from_slice(&[0.0, l, s[4], s[5], s[10], s[11]]);
             crane.restore(&v).unwrap();
-            let rope = |dt: f64| Rope::during_step(l, &inputs, dt);
-            let s_dot = crane.two_mode_derivative(&rigging, &rope(0.0), &s, &inputs.value);
-            let e = |dt: f64| {
-                let moved: TwoModeState = std::array::from_fn(|i| s[i] + s_dot[i] * dt);
-                rigging::energy(crane.params(), &rigging, &rope(dt), &moved)
-            };
-            let velocities = [s[6], s[7]];
+            let rope = Rope::during_step(l, &inputs, 0.0);
+            let s_dot = crane.two_mode_derivative(&rigging, &rope, &s, &inputs.value);
             worst = worst.max(balance_residual(
-                e,
+                (&s, &s_dot),
+                |rope, moved| rigging::energy(crane.params(), &rigging, rope, moved),
+                (l, &inputs),
                 &crane.outputs(&inputs),
-                velocities,
-                &inputs,
+                [s[6], s[7]],
             ));
         }
         worst

@@ -102,7 +102,7 @@ pub fn hook_and_payload(
     rope: &Rope,
     s: &TwoModeState,
 ) -> ([f64; 3], [f64; 3], [f64; 3], [f64; 3]) {
-    let (theta, phi) = (RopeAngles::of(&s[0..4]), angles_of_rigging(s));
+    let (theta, phi) = (RopeAngles::of(&s[0..4]), RopeAngles::new(s[4], s[5]));
     let (u, j, _) = link(&theta, [s[8], s[9]]);
     let (v, k, _) = link(&phi, [s[10], s[11]]);
     let (l, lr) = (rope.length, rigging.l_rigging);
@@ -113,12 +113,6 @@ pub fn hook_and_payload(
         [0, 1, 2].map(|i| trolley[i] + l * (j[0][i] * s[8] + j[1][i] * s[9]) + rope.rate * u[i]);
     let v_p = [0, 1, 2].map(|i| v_h[i] + lr * (k[0][i] * s[10] + k[1][i] * s[11]));
     (r_h, r_p, v_h, v_p)
-}
-
-/// The rigging's angles `phi` of a state.
-fn angles_of_rigging(s: &TwoModeState) -> RopeAngles {
-    // RopeAngles::of reads the angles at positions 2 and 3.
-    RopeAngles::of(&[0.0, 0.0, s[4], s[5]])
 }
 
 /// Mechanical energy \[J\] of the carts, the hook and the payload (potential zero at the
@@ -158,7 +152,7 @@ pub struct TwoModeEquations {
 impl TwoModeEquations {
     /// Assemble the equations of crane `p` with `rigging` and the hoist `rope` at state `s`.
     pub fn at(p: &CraneParams, rigging: &Rigging, rope: &Rope, s: &TwoModeState) -> Self {
-        let (theta, phi) = (RopeAngles::of(&s[0..4]), angles_of_rigging(s));
+        let (theta, phi) = (RopeAngles::of(&s[0..4]), RopeAngles::new(s[4], s[5]));
         let (u, j, w_theta) = link(&theta, [s[8], s[9]]);
         let (_, k, w_phi) = link(&phi, [s[10], s[11]]);
         let (l, lr) = (rope.length, rigging.l_rigging);

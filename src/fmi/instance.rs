@@ -424,13 +424,13 @@ impl<M: Model> Instance<M> {
                 CallError::Error(format!("{name}: the model was not initialized"))
             })?;
         for ((slot, &vr), &order) in out.iter_mut().zip(vrs).zip(orders) {
+            let v = Self::variable(name, vr, &[BaseType::Real])?;
             *slot = model
                 .output_derivative(&self.now.values, vr, order)
                 .map_err(|why| {
-                    let v = Self::variable(name, vr, &[BaseType::Real]).map(|v| v.name);
                     CallError::Error(format!(
                         "{name}: the derivative of order {order} of {} is not available: {why}",
-                        v.unwrap_or("?")
+                        v.name
                     ))
                 })?;
         }

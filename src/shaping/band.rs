@@ -38,6 +38,7 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
+use std::convert::Infallible;
 use std::f64::consts::PI;
 use std::fmt;
 
@@ -298,26 +299,40 @@ fn peaks(shaper: &ImpulseSequence, band: &Band) -> Vec<(f64, f64)> {
             continue;
         }
         found.push(match (before, after) {
-            (Some(b), Some(a)) => golden_maximum(&v, b.0, a.0),
+            (Some(b), Some(a)) => {
+                let peak = golden_minimum(|w| Ok::<_, Infallible>(-v(w)), b.0, a.0, PEAK_SEARCH);
+                let w = peak.unwrap_or_else(|never| match never {});
+                (w, v(w))
+            }
             _ => (w, here),
         });
     }
     found
 }
 
-/// The maximum of `f` on `[low, high]` (one peak inside), by golden-section search.
-fn golden_maximum(f: &impl Fn(f64) -> f64, mut low: f64, mut high: f64) -> (f64, f64) {
+/// The point of `[low, high]` where `f` (one valley inside) is smallest, by `steps` steps
+/// of golden-section search, one evaluation each; the first error of `f` stops it.
+fn golden_minimum<E>(
+    mut f: impl FnMut(f64) -> Result<f64, E>,
+    mut low: f64,
+    mut high: f64,
+    steps: usize,
+) -> Result<f64, E> {
     let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..PEAK_SEARCH {
-        let (c, d) = (high - ratio * (high - low), low + ratio * (high - low));
-        if f(c) > f(d) {
-            high = d;
+    let mut inner = [high - ratio * (high - low), low + ratio * (high - low)];
+    let mut values = [f(inner[0])?, f(inner[1])?];
+    for _ in 0..steps {
+        if values[0] <= values[1] {
+            high = inner[1];
+            inner = [high - ratio * (high - low), inner[0]];
+            values = [f(inner[0])?, values[0]];
         } else {
-            low = c;
+            low = inner[0];
+            inner = [inner[1], low + ratio * (high - low)];
+            values = [values[1], f(inner[1])?];
         }
     }
-    let w = 0.5 * (low + high);
-    (w, f(w))
+    Ok(0.5 * (low + high))
 }
 
 /// The highest peaks of `V` above `v_tol` over each band (at most `PEAKS_PER_ROUND` per
@@ -538,24 +553,14 @@ fn merged(
         let (v, merged) = best_amplitudes(frequencies, &times)?;
         Ok((v, times.into_iter().zip(merged).collect()))
     };
-    // Golden-section search of the stretch with the smallest largest V.
-    let (mut low, mut high) = (1.0 - MAX_STRETCH, 1.0 + MAX_STRETCH);
-    let ratio = (5f64.sqrt() - 1.0) / 2.0;
-    let mut inner = [high - ratio * (high - low), low + ratio * (high - low)];
-    let mut values = [at(inner[0])?.0, at(inner[1])?.0];
-    for _ in 0..STRETCH_SEARCH {
-        if values[0] <= values[1] {
-            high = inner[1];
-            inner = [high - ratio * (high - low), inner[0]];
-            values = [at(inner[0])?.0, values[0]];
-        } else {
-            low = inner[0];
-            inner = [inner[1], low + ratio * (high - low)];
-            values = [values[1], at(inner[1])?.0];
-        }
-    }
+    let best = golden_minimum(
+        |stretch| Ok(at(stretch)?.0),
+        1.0 - MAX_STRETCH,
+        1.0 + MAX_STRETCH,
+        STRETCH_SEARCH,
+    )?;
     // The shortest stretch below the best one that still keeps within target.
-    let (mut short, mut long) = (1.0 - MAX_STRETCH, 0.5 * (low + high));
+    let (mut short, mut long) = (1.0 - MAX_STRETCH, best);
     let (v, mut pairs) = at(long)?;
     if v > target {
         return Ok(None);
