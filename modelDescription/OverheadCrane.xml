@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{95d1efdb-5d3b-6bd1-c715-ecd4449056b5}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{b6b5b083-2b66-0e20-baf2-6edd3d81e826}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
+  <ModelExchange modelIdentifier="OverheadCrane" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -40,6 +41,9 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="DriveMode">
@@ -61,6 +65,7 @@
     <Category name="logStatusError" description="Errors: refused values, illegal call sequences, failed checks"/>
     <Category name="logStatusFatal" description="Fatal errors: an internal failure of the FMU"/>
     <Category name="logCalls" description="Debug trace of every fmi2 function call"/>
+    <Category name="logEvents" description="Model Exchange: why the FMU asks to end the simulation (terminateSimulation)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
@@ -146,10 +151,10 @@
       <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="v_x" valueReference="27" description="Girder velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="26"/>
     </ScalarVariable>
     <ScalarVariable name="v_y" valueReference="28" description="Trolley velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" derivative="27"/>
     </ScalarVariable>
     <ScalarVariable name="theta_x" valueReference="29" description="Rope angle in the x-z plane" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
@@ -158,10 +163,10 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="omega_x" valueReference="31" description="Rate of the rope angle theta_x" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="30"/>
     </ScalarVariable>
     <ScalarVariable name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" derivative="31"/>
     </ScalarVariable>
     <ScalarVariable name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y) (+ l_rigging sin(phi_x) cos(phi_y) with rigging)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
@@ -223,31 +228,85 @@
     <ScalarVariable name="f_mode2" valueReference="52" description="Higher small-swing mode frequency at the current rope length, the carts held (0 without rigging)" causality="output" variability="continuous" initial="calculated">
       <Real unit="Hz"/>
     </ScalarVariable>
+    <ScalarVariable name="l_ddot" valueReference="53" description="Rope acceleration, the derivative of l_dot (e.g. MotionProfile&apos;s l_ddot_ref). Model Exchange needs it, as the FMU cannot see l_dot&apos;s derivative there; in co-simulation it extrapolates l_dot over a step where the master gives l_dot no input derivative" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_phi_x" valueReference="54" description="Rate of the rigging angle phi_x (omega_x without rigging)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_phi_y" valueReference="55" description="Rate of the rigging angle phi_y (omega_y without rigging)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s" derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_x)" valueReference="56" description="Girder acceleration, the derivative of v_x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="28"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(v_y)" valueReference="57" description="Trolley acceleration, the derivative of v_y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="29"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega_x)" valueReference="58" description="Angular acceleration of theta_x, the derivative of omega_x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="32"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega_y)" valueReference="59" description="Angular acceleration of theta_y, the derivative of omega_y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="33"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(l_rope)" valueReference="60" description="Rate of the rope length, the derivative of l_rope: l_dot" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="43"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega_phi_x)" valueReference="61" description="Angular acceleration of phi_x, the derivative of omega_phi_x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="55"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega_phi_y)" valueReference="62" description="Angular acceleration of phi_y, the derivative of omega_phi_y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="56"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies=""/>
-      <Unknown index="28" dependencies=""/>
-      <Unknown index="29" dependencies=""/>
-      <Unknown index="30" dependencies=""/>
-      <Unknown index="31" dependencies=""/>
-      <Unknown index="32" dependencies=""/>
-      <Unknown index="33" dependencies=""/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies="20 22 24 25 40"/>
-      <Unknown index="38" dependencies="21 23 24 25 40"/>
-      <Unknown index="39" dependencies="40"/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies="20 21 22 23 24 25 40"/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
+      <Unknown index="26" dependencies="26"/>
+      <Unknown index="27" dependencies="27"/>
+      <Unknown index="28" dependencies="28"/>
+      <Unknown index="29" dependencies="29"/>
+      <Unknown index="30" dependencies="30"/>
+      <Unknown index="31" dependencies="31"/>
+      <Unknown index="32" dependencies="32"/>
+      <Unknown index="33" dependencies="33"/>
+      <Unknown index="34" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="35" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="36" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="37" dependencies="20 22 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="38" dependencies="21 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="39" dependencies="40 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="43" dependencies="43"/>
+      <Unknown index="44" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="45" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="50" dependencies="50"/>
+      <Unknown index="51" dependencies="51"/>
+      <Unknown index="52" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="53" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="55" dependencies="55"/>
+      <Unknown index="56" dependencies="56"/>
+      <Unknown index="57" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="58" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="59" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="60" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="61" dependencies="40 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="62" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="63" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="26"/>
       <Unknown index="27"/>
@@ -270,6 +329,15 @@
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -71,6 +71,15 @@ fn every_exported_function_has_the_signature_of_the_standard_header() {
         fmi2GetIntegerStatus => fmi2GetIntegerStatusTYPE,
         fmi2GetBooleanStatus => fmi2GetBooleanStatusTYPE,
         fmi2GetStringStatus => fmi2GetStringStatusTYPE,
+        fmi2EnterEventMode => fmi2EnterEventModeTYPE,
+        fmi2EnterContinuousTimeMode => fmi2EnterContinuousTimeModeTYPE,
+        fmi2CompletedIntegratorStep => fmi2CompletedIntegratorStepTYPE,
+        fmi2SetTime => fmi2SetTimeTYPE,
+        fmi2SetContinuousStates => fmi2SetContinuousStatesTYPE,
+        fmi2GetDerivatives => fmi2GetDerivativesTYPE,
+        fmi2GetEventIndicators => fmi2GetEventIndicatorsTYPE,
+        fmi2GetContinuousStates => fmi2GetContinuousStatesTYPE,
+        fmi2GetNominalsOfContinuousStates => fmi2GetNominalsOfContinuousStatesTYPE,
     );
     // fmi2Instantiate takes the callback struct, a nominal type of each crate: its other
     // arguments are the header's, and the struct's layout is checked below.
@@ -84,9 +93,16 @@ fn every_exported_function_has_the_signature_of_the_standard_header() {
         header::fmi2Boolean,
     ) -> header::fmi2Component = fmi2_exports::fmi2Instantiate;
     assert!(instantiate as usize != 0);
-    // With it, the 34 functions of the co-simulation interface
+    // fmi2NewDiscreteStates takes the event-info struct, another nominal type (its layout
+    // is checked below).
+    let new_discrete_states: unsafe extern "C" fn(
+        header::fmi2Component,
+        *mut ours::fmi2EventInfo,
+    ) -> header::fmi2Status = fmi2_exports::fmi2NewDiscreteStates;
+    assert!(new_discrete_states as usize != 0);
+    // With them, the 44 functions of fmi2Functions.h, co-simulation and Model Exchange
     // (tests/python/test_artifacts.py checks that the libraries export exactly these).
-    assert_eq!(checked.len() + 1, 34);
+    assert_eq!(checked.len() + 2, 44);
     assert!(checked.iter().all(|(_, ok)| *ok));
 }
 
@@ -113,6 +129,37 @@ fn the_callback_struct_has_the_header_layout() {
         offset_of!(O, componentEnvironment),
         offset_of!(H, componentEnvironment)
     );
+}
+
+#[test]
+fn the_event_info_struct_has_the_header_layout() {
+    type O = ours::fmi2EventInfo;
+    type H = header::fmi2EventInfo;
+    assert_eq!(
+        (size_of::<O>(), align_of::<O>()),
+        (size_of::<H>(), align_of::<H>())
+    );
+    assert_eq!(
+        offset_of!(O, newDiscreteStatesNeeded),
+        offset_of!(H, newDiscreteStatesNeeded)
+    );
+    assert_eq!(
+        offset_of!(O, terminateSimulation),
+        offset_of!(H, terminateSimulation)
+    );
+    assert_eq!(
+        offset_of!(O, nominalsOfContinuousStatesChanged),
+        offset_of!(H, nominalsOfContinuousStatesChanged)
+    );
+    assert_eq!(
+        offset_of!(O, valuesOfContinuousStatesChanged),
+        offset_of!(H, valuesOfContinuousStatesChanged)
+    );
+    assert_eq!(
+        offset_of!(O, nextEventTimeDefined),
+        offset_of!(H, nextEventTimeDefined)
+    );
+    assert_eq!(offset_of!(O, nextEventTime), offset_of!(H, nextEventTime));
 }
 
 #[test]

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{0b01fb7a-aa0a-3883-0d44-7d49f6b65db8}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="InputShaper" instantiationToken="{29ca7b5e-270a-8abd-332a-3fa52e8a5aeb}" description="Causal input-shaping filter (ZV family, EI, MZV, one-, two- and three-hump EI, specified insensitivity over a band; one or two modes) for the x and y axes of an overhead crane, with fixed delays or delays that track a changing frequency" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="InputShaper" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="1" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="Hz">
@@ -31,6 +31,7 @@
     <Category name="logStatusError" description="Errors: refused values, illegal call sequences, failed checks"/>
     <Category name="logStatusFatal" description="Fatal errors: an internal failure of the FMU"/>
     <Category name="logCalls" description="Debug trace of every fmi3 function call"/>
+    <Category name="logEvents" description="Model Exchange: why the FMU asks to end the simulation (terminateSimulation)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="20" stepSize="0.01"/>
   <ModelVariables>

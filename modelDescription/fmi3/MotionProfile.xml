@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{939d62e7-6321-abaf-4643-fed56dc5a190}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="MotionProfile" instantiationToken="{a4129ef9-5144-ca03-2fcc-44f4544cbd75}" description="Reference command of a two-axis crane move: a trapezoidal (or, for a short move, triangular) velocity profile per axis, both axes starting together, exact at any communication step" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="MotionProfile" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="2" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -26,6 +26,7 @@
     <Category name="logStatusError" description="Errors: refused values, illegal call sequences, failed checks"/>
     <Category name="logStatusFatal" description="Fatal errors: an internal failure of the FMU"/>
     <Category name="logCalls" description="Debug trace of every fmi3 function call"/>
+    <Category name="logEvents" description="Model Exchange: why the FMU asks to end the simulation (terminateSimulation)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="30" stepSize="0.01"/>
   <ModelVariables>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{47d8d3bf-f23a-c6a2-fcdf-efada2da192b}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{35a8e33e-33f6-8d97-c833-b0aa7ae38cd0}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -40,6 +40,9 @@
     <Unit name="Hz">
       <BaseUnit s="-1"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <Float64Type name="kg" unit="kg"/>
@@ -54,6 +57,7 @@
     <Float64Type name="rad/s (deg/s)" unit="rad/s" displayUnit="deg/s"/>
     <Float64Type name="J" unit="J"/>
     <Float64Type name="Hz" unit="Hz"/>
+    <Float64Type name="rad/s2" unit="rad/s2"/>
     <EnumerationType name="DriveMode">
       <Item name="position" value="1" description="PD position loop per axis, f = K_p (r - x) - K_d v, following x_ref and y_ref; saturated at f_max"/>
       <Item name="force" value="2" description="The inputs f_x and f_y are the drive forces; saturated at f_max"/>
@@ -69,10 +73,11 @@
     <Category name="logStatusError" description="Errors: refused values, illegal call sequences, failed checks"/>
     <Category name="logStatusFatal" description="Fatal errors: an internal failure of the FMU"/>
     <Category name="logCalls" description="Debug trace of every fmi3 function call"/>
+    <Category name="logEvents" description="Model Exchange: why the FMU asks to end the simulation (terminateSimulation)"/>
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="53" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="63" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="mode" valueReference="0" description="Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)" causality="parameter" variability="fixed" initial="exact" declaredType="DriveMode" start="1"/>
     <Float64 name="M_x" valueReference="1" description="Mass moving along x (girder), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="10000"/>
     <Float64 name="M_y" valueReference="2" description="Mass moving along y (trolley), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="2000"/>
@@ -126,6 +131,16 @@
     <Float64 name="phi_y" valueReference="50" description="Rigging angle out of the x-z plane (theta_y without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
     <Float64 name="f_mode1" valueReference="51" description="Lower small-swing mode frequency at the current rope length, the carts held (f_pendulum without rigging), for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
     <Float64 name="f_mode2" valueReference="52" description="Higher small-swing mode frequency at the current rope length, the carts held (0 without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
+    <Float64 name="l_ddot" valueReference="53" description="Rope acceleration, the derivative of l_dot (e.g. MotionProfile&apos;s l_ddot_ref). Model Exchange needs it, as the FMU cannot see l_dot&apos;s derivative there; in co-simulation it extrapolates l_dot over a step where the master gives l_dot no input derivative" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
+    <Float64 name="omega_phi_x" valueReference="54" description="Rate of the rigging angle phi_x (omega_x without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
+    <Float64 name="omega_phi_y" valueReference="55" description="Rate of the rigging angle phi_y (omega_y without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
+    <Float64 name="der(v_x)" valueReference="56" description="Girder acceleration, the derivative of v_x" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="der(v_y)" valueReference="57" description="Trolley acceleration, the derivative of v_y" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
+    <Float64 name="der(omega_x)" valueReference="58" description="Angular acceleration of theta_x, the derivative of omega_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
+    <Float64 name="der(omega_y)" valueReference="59" description="Angular acceleration of theta_y, the derivative of omega_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
+    <Float64 name="der(l_rope)" valueReference="60" description="Rate of the rope length, the derivative of l_rope: l_dot" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="der(omega_phi_x)" valueReference="61" description="Angular acceleration of phi_x, the derivative of omega_phi_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
+    <Float64 name="der(omega_phi_y)" valueReference="62" description="Angular acceleration of phi_y, the derivative of omega_phi_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="25" dependencies=""/>
@@ -139,16 +154,25 @@
     <Output valueReference="33" dependencies=""/>
     <Output valueReference="34" dependencies=""/>
     <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies="19 21 23 24 39"/>
-    <Output valueReference="37" dependencies="20 22 23 24 39"/>
+    <Output valueReference="36" dependencies="19 21 23 24 39 53"/>
+    <Output valueReference="37" dependencies="20 22 23 24 39 53"/>
     <Output valueReference="38" dependencies="39"/>
     <Output valueReference="42" dependencies=""/>
     <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies="19 20 21 22 23 24 39"/>
+    <Output valueReference="44" dependencies="19 20 21 22 23 24 39 53"/>
     <Output valueReference="49" dependencies=""/>
     <Output valueReference="50" dependencies=""/>
     <Output valueReference="51" dependencies=""/>
     <Output valueReference="52" dependencies=""/>
+    <Output valueReference="54" dependencies=""/>
+    <Output valueReference="55" dependencies=""/>
+    <Output valueReference="56" dependencies="19 20 21 22 23 24 39 53"/>
+    <Output valueReference="57" dependencies="19 20 21 22 23 24 39 53"/>
+    <Output valueReference="58" dependencies="19 20 21 22 23 24 39 53"/>
+    <Output valueReference="59" dependencies="19 20 21 22 23 24 39 53"/>
+    <Output valueReference="60" dependencies="39"/>
+    <Output valueReference="61" dependencies="19 20 21 22 23 24 39 53"/>
+    <Output valueReference="62" dependencies="19 20 21 22 23 24 39 53"/>
     <InitialUnknown valueReference="25"/>
     <InitialUnknown valueReference="26"/>
     <InitialUnknown valueReference="27"/>
@@ -170,5 +194,14 @@
     <InitialUnknown valueReference="50"/>
     <InitialUnknown valueReference="51"/>
     <InitialUnknown valueReference="52"/>
+    <InitialUnknown valueReference="54"/>
+    <InitialUnknown valueReference="55"/>
+    <InitialUnknown valueReference="56"/>
+    <InitialUnknown valueReference="57"/>
+    <InitialUnknown valueReference="58"/>
+    <InitialUnknown valueReference="59"/>
+    <InitialUnknown valueReference="60"/>
+    <InitialUnknown valueReference="61"/>
+    <InitialUnknown valueReference="62"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -20,7 +20,7 @@ mod state;
 
 pub use drive::{DriveInputs, DriveMode, InputValues};
 pub use error::CraneError;
-pub use model::{Crane, STATE_VECTOR_LEN};
+pub use model::{ContinuousState, Crane, CONTINUOUS_STATES, STATE_VECTOR_LEN};
 pub use outputs::Outputs;
 pub use params::{pd_gains, CraneParams, DEFAULT_BANDWIDTH_RATIO, DEFAULT_DAMPING_RATIO};
 pub use rope::Rope;

@@ -12,6 +12,9 @@ use super::solver::{Integrator, Solver};
 use super::state::State;
 use crate::validation::{finite, RangeError};
 
+mod exchange;
+pub use exchange::{ContinuousState, CONTINUOUS_STATES};
+
 /// Length of [`Crane::state_vector`]: time, the 8 state values, the carried step size,
 /// the rope length (and, with rigging, [`RIGGING_STATE_LEN`] more).
 pub const STATE_VECTOR_LEN: usize = 11;

@@ -55,6 +55,12 @@ pub struct Outputs {
     pub phi_x: f64,
     /// The rigging's angle out of the x-z plane `phi_y` \[rad\] (`theta_y` without rigging).
     pub phi_y: f64,
+    /// The rigging's rates `[phi_x', phi_y']` \[rad/s\] (the rope's without rigging).
+    pub omega_phi: [f64; 2],
+    /// The accelerations `[x'', y'', theta_x'', theta_y'', phi_x'', phi_y'']` (SI; the
+    /// last two the rope's without rigging): the state derivatives of Model Exchange.
+    /// NaN where the equations are singular.
+    pub accelerations: [f64; 6],
     /// The small-swing frequencies of the two modes at the current rope length, the carts
     /// held \[Hz\]: with rigging the double pendulum's, lower first; without, the
     /// pendulum's `f_pendulum` and 0.
@@ -75,9 +81,9 @@ impl Outputs {
         let angles = RopeAngles::of(s);
         let [x_p, y_p, z_p] = angles.payload_position(rope.length, s);
         let eom = EquationsOfMotion::with_angles(p, rope, s, &angles);
-        let (force, tension) = accelerations(p, mode, &eom, s, u)
-            .map_or(([f64::NAN; 2], f64::NAN), |a| {
-                (a.force, rope_tension(p, rope, s, &angles, &a.q_dd))
+        let (force, tension, q_dd) = accelerations(p, mode, &eom, s, u)
+            .map_or(([f64::NAN; 2], f64::NAN, [f64::NAN; 4]), |a| {
+                (a.force, rope_tension(p, rope, s, &angles, &a.q_dd), a.q_dd)
             });
         let pendulum_frequency = (p.g / rope.length).sqrt() / TAU;
         Self {
@@ -100,6 +106,8 @@ impl Outputs {
             rope_tension: tension,
             phi_x: s[2],
             phi_y: s[3],
+            omega_phi: [s[6], s[7]],
+            accelerations: [q_dd[0], q_dd[1], q_dd[2], q_dd[3], q_dd[2], q_dd[3]],
             mode_frequencies: [pendulum_frequency, 0.0],
         }
     }
@@ -116,9 +124,9 @@ impl Outputs {
     ) -> Self {
         let (_, [x_p, y_p, z_p], _, _) = hook_and_payload(rigging, rope, s);
         let eom = TwoModeEquations::at(p, rigging, rope, s);
-        let (force, tension) = rigging::accelerations(p, mode, &eom, s, u)
-            .map_or(([f64::NAN; 2], f64::NAN), |(q_dd, force)| {
-                (force, eom.rope_tension(&q_dd))
+        let (force, tension, q_dd) = rigging::accelerations(p, mode, &eom, s, u)
+            .map_or(([f64::NAN; 2], f64::NAN, [f64::NAN; 6]), |(q_dd, force)| {
+                (force, eom.rope_tension(&q_dd), q_dd)
             });
         Self {
             x: s[0],
@@ -140,6 +148,8 @@ impl Outputs {
             rope_tension: tension,
             phi_x: s[4],
             phi_y: s[5],
+            omega_phi: [s[10], s[11]],
+            accelerations: q_dd,
             mode_frequencies: mode_frequencies(
                 rigging.m_hook,
                 p.m,

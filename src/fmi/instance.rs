@@ -64,13 +64,47 @@ pub type CallResult<T = ()> = Result<T, CallError>;
 /// What fmi2GetFMUstate captures: everything that changes during a simulation.
 #[derive(Debug, Clone)]
 pub struct Snapshot<M> {
-    state: State,
-    time: f64,
+    pub(super) state: State,
+    pub(super) time: f64,
     start_time: f64,
     stop_time: Option<f64>,
-    values: Values,
-    model: Option<M>,
-    values_changed: bool,
+    pub(super) values: Values,
+    pub(super) model: Option<M>,
+    pub(super) values_changed: bool,
+}
+
+/// Which of the FMU's interfaces an instance runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InterfaceType {
+    /// Co-simulation: the FMU integrates itself in doStep.
+    CoSimulation,
+    /// Model Exchange: the importer's solver integrates the continuous states.
+    ModelExchange,
+}
+
+impl InterfaceType {
+    /// The states an instance of this type can be in (and be saved in: never fatal).
+    pub const fn states(self) -> Mask {
+        use State::*;
+        match self {
+            InterfaceType::CoSimulation => Mask::of(&[
+                Instantiated,
+                InitializationMode,
+                StepComplete,
+                StepFailed,
+                Terminated,
+                Error,
+            ]),
+            InterfaceType::ModelExchange => Mask::of(&[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ]),
+        }
+    }
 }
 
 /// An FMU instance of model `M`.
@@ -79,7 +113,8 @@ pub struct Instance<M: Model> {
     logger: Logger,
     logging_on: bool,
     guid: String,
-    now: Snapshot<M>,
+    pub(super) interface_type: InterfaceType,
+    pub(super) now: Snapshot<M>,
 }
 
 impl<M: Model> Snapshot<M> {
@@ -97,12 +132,18 @@ impl<M: Model> Snapshot<M> {
 }
 
 impl<M: Model> Instance<M> {
-    /// A new instance in state instantiated, with the start values.
-    pub fn new(logger: Logger, logging_on: bool, guid: String) -> Self {
+    /// A new instance of `interface_type` in state instantiated, with the start values.
+    pub fn new(
+        logger: Logger,
+        logging_on: bool,
+        guid: String,
+        interface_type: InterfaceType,
+    ) -> Self {
         Self {
             logger,
             logging_on,
             guid,
+            interface_type,
             now: Snapshot::start(),
         }
     }
@@ -113,6 +154,11 @@ impl<M: Model> Instance<M> {
         if self.logger.is_enabled(logging::CALLS) {
             self.logger.log(logging::CALLS, &call());
         }
+    }
+
+    /// Log a Model Exchange event (category logEvents).
+    pub(super) fn log_event(&self, message: &str) {
+        self.logger.log(logging::EVENTS, message);
     }
 
     /// Run `body` as the API function `name`, legal in the states `allowed`: check the
@@ -212,11 +258,28 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2ExitInitializationMode: build the model from the parameters, checking them.
+    /// fmi2ExitInitializationMode: build the model from the parameters, checking them;
+    /// co-simulation is then ready to step, Model Exchange in event mode.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.refresh()?;
-        self.now.state = State::StepComplete;
+        self.now.state = match self.interface_type {
+            InterfaceType::CoSimulation => State::StepComplete,
+            InterfaceType::ModelExchange => {
+                let model = self.model("fmi2ExitInitializationMode")?;
+                model.check_model_exchange(&self.now.values)?;
+                State::EventMode
+            }
+        };
         Ok(())
+    }
+
+    /// The model, once built (from initialization mode on), or the error of the API
+    /// function `name` that needs it.
+    pub(super) fn model(&self, name: &str) -> CallResult<&M> {
+        self.now
+            .model
+            .as_ref()
+            .ok_or_else(|| CallError::Error(format!("{name}: the model was not initialized")))
     }
 
     /// fmi2Terminate.
@@ -235,7 +298,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// Bring the model and the computed values up to date with the values set so far.
-    fn refresh(&mut self) -> CallResult {
+    pub(super) fn refresh(&mut self) -> CallResult {
         if !self.now.values_changed {
             return Ok(());
         }
@@ -357,6 +420,11 @@ impl<M: Model> Instance<M> {
         slopes: &[f64],
     ) -> CallResult {
         const NAME: &str = "fmi2SetRealInputDerivatives";
+        if self.interface_type == InterfaceType::ModelExchange {
+            return Err(CallError::Error(format!(
+                "{NAME}: a co-simulation function; in Model Exchange the importer sets the inputs at every instant"
+            )));
+        }
         if !M::INTERFACE.can_interpolate_inputs {
             return Err(CallError::Error(format!(
                 "{NAME}: this FMU does not interpolate inputs (canInterpolateInputs=\"false\")"
@@ -419,10 +487,7 @@ impl<M: Model> Instance<M> {
                 )));
             }
         }
-        let model =
-            self.now.model.as_ref().ok_or_else(|| {
-                CallError::Error(format!("{name}: the model was not initialized"))
-            })?;
+        let model = self.model(name)?;
         for ((slot, &vr), &order) in out.iter_mut().zip(vrs).zip(orders) {
             let v = Self::variable(name, vr, &[BaseType::Real])?;
             *slot = model
@@ -536,8 +601,13 @@ impl<M: Model> Instance<M> {
         let mut r = StateReader::new(payload);
         // fmi2GetFMUstate cannot be called in the fatal state, so no state holds it.
         let state = State::from_code(r.u8()?)
-            .filter(|&s| s != State::Fatal)
-            .ok_or_else(|| SnapshotError::Invalid("unknown instance state".into()))?;
+            .filter(|&s| self.interface_type.states().contains(s))
+            .ok_or_else(|| {
+                SnapshotError::Invalid(format!(
+                    "no instance state of {:?} (a state of the other interface type?)",
+                    self.interface_type
+                ))
+            })?;
         let time = r.f64()?;
         let start_time = r.f64()?;
         let stop_time = Some(r.f64()?).filter(|s| !s.is_nan());
@@ -717,6 +787,7 @@ mod tests {
             Logger::new(Box::new(Silent), false, Defaults::StatusAlways),
             false,
             "{token}".into(),
+            InterfaceType::CoSimulation,
         )
     }
 

@@ -460,9 +460,38 @@ pub struct Interface {
     ///
     /// [`Model::output_derivative`]: super::Model::output_derivative
     pub max_output_derivative_order: i32,
+    /// The Model Exchange interface, for an FMU that has one besides co-simulation.
+    pub model_exchange: Option<ModelExchange>,
     /// The FMI 2.0 GUID and the FMI 3.0 instantiation token, each computed from its model
     /// description on first use (write `TokenCache::new()`).
     pub tokens: TokenCache,
+}
+
+/// What a Model Exchange importer sees of a model: its continuous states, each with the
+/// variable that is its derivative, and its event indicators.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ModelExchange {
+    /// The continuous states in the order of fmi2GetContinuousStates.
+    pub states: &'static [ContinuousState],
+    /// How many event indicators fmi2GetEventIndicators gives.
+    pub event_indicators: usize,
+}
+
+/// One continuous state: a Real variable and the Real output that is its time derivative
+/// (the derivative may itself be a state, as a velocity is).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ContinuousState {
+    /// The state variable.
+    pub state: ValueReference,
+    /// Its derivative.
+    pub derivative: ValueReference,
+}
+
+impl ModelExchange {
+    /// The position (from 0) of the state whose derivative is `vr`, if any.
+    pub fn derivative_of(&self, vr: ValueReference) -> Option<usize> {
+        self.states.iter().position(|s| s.derivative == vr)
+    }
 }
 
 /// Where an interface keeps its GUID (FMI 2.0) and instantiation token (FMI 3.0) once
@@ -597,6 +626,21 @@ impl Interface {
                     return fail(format!(
                         "{} depends on {input}, which is not an input",
                         v.name
+                    ));
+                }
+            }
+        }
+        if let Some(me) = &self.model_exchange {
+            for s in me.states {
+                let real_unknown = |vr: ValueReference| {
+                    self.variable(vr).is_some_and(|v| {
+                        v.kind.base_type() == BaseType::Real && v.causality == Causality::Output
+                    })
+                };
+                if !real_unknown(s.state) || !real_unknown(s.derivative) {
+                    return fail(format!(
+                        "continuous state {} or its derivative {} is not a Real output",
+                        s.state, s.derivative
                     ));
                 }
             }

@@ -23,9 +23,11 @@ pub const ERROR: usize = 1;
 pub const FATAL: usize = 2;
 /// A trace of every fmi2 call (debug logging).
 pub const CALLS: usize = 3;
+/// Model Exchange events the importer must know of: a request to end the simulation.
+pub const EVENTS: usize = 4;
 
 /// The log categories every FMU of this crate declares; the constants above index it.
-pub const LOG_CATEGORIES: [LogCategory; 4] = [
+pub const LOG_CATEGORIES: [LogCategory; 5] = [
     LogCategory {
         name: "logStatusDiscard",
         description: "Steps that could not be completed (fmi2Discard)",
@@ -45,6 +47,11 @@ pub const LOG_CATEGORIES: [LogCategory; 4] = [
         name: "logCalls",
         description: "Debug trace of every fmi2 function call",
         on_by_default: false,
+    },
+    LogCategory {
+        name: "logEvents",
+        description: "Model Exchange: why the FMU asks to end the simulation (terminateSimulation)",
+        on_by_default: true,
     },
 ];
 
@@ -74,8 +81,13 @@ pub enum Defaults {
 }
 
 /// The status each category reports.
-const STATUS_OF_CATEGORY: [Status; LOG_CATEGORIES.len()] =
-    [Status::Discard, Status::Error, Status::Fatal, Status::Ok];
+const STATUS_OF_CATEGORY: [Status; LOG_CATEGORIES.len()] = [
+    Status::Discard,
+    Status::Error,
+    Status::Fatal,
+    Status::Ok,
+    Status::Ok,
+];
 
 /// A category name passed to fmi2/fmi3SetDebugLogging that is not declared.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -8,6 +8,7 @@
 //! shared model and co-simulation core.
 
 pub mod c_api;
+pub mod exchange;
 mod hash;
 pub mod instance;
 pub mod interface;
@@ -19,12 +20,12 @@ pub mod units;
 pub mod values;
 
 pub use hash::fnv1a_128;
-pub use instance::{Instance, Status};
+pub use instance::{Instance, InterfaceType, Status};
 pub use interface::{
-    BaseType, Causality, DefaultExperiment, EnumerationItem, EnumerationType, FmiVersion,
-    Interface, Kind, TokenCache, ValueReference, Variability, Variable,
+    BaseType, Causality, ContinuousState, DefaultExperiment, EnumerationItem, EnumerationType,
+    FmiVersion, Interface, Kind, ModelExchange, TokenCache, ValueReference, Variability, Variable,
 };
-pub use model::{Model, ModelError, Severity};
+pub use model::{DiscreteUpdate, Model, ModelError, Severity};
 pub use snapshot::{SnapshotError, StateReader, StateWriter};
 pub use state_machine::{Mask, State};
 pub use units::Unit;

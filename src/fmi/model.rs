@@ -47,6 +47,15 @@ impl From<RangeError> for ModelError {
     }
 }
 
+/// What a model says after an event (Model Exchange).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct DiscreteUpdate {
+    /// The next time event after the current time, if any.
+    pub next_event_time: Option<f64>,
+    /// Why the simulation must end here, if it must (terminateSimulation).
+    pub terminate: Option<String>,
+}
+
 /// A model that the FMI 2.0 export layer can wrap: it reads parameters and inputs from
 /// [`Values`] and writes outputs and calculated parameters back.
 pub trait Model: Clone + Sized + 'static {
@@ -83,6 +92,33 @@ pub trait Model: Clone + Sized + 'static {
         _order: i32,
     ) -> Result<f64, String> {
         Err("this FMU gives no output derivatives".into())
+    }
+
+    /// Model Exchange (an interface with [`Interface::model_exchange`]): refuse, at
+    /// fmi2ExitInitializationMode, settings that only co-simulation can honour.
+    fn check_model_exchange(&self, _values: &Values) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Model Exchange: move the model to time `t` (fmi2SetTime).
+    fn set_time(&mut self, _t: f64) {}
+
+    /// Model Exchange: the continuous states, in the order of the interface's
+    /// [`ModelExchange::states`](super::interface::ModelExchange::states).
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    /// Model Exchange: take the continuous states `x` (finite, checked by the layer).
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+
+    /// Model Exchange: the states' time derivatives at the current time, states and inputs.
+    fn derivatives(&self, _values: &Values, _dx: &mut [f64]) {}
+
+    /// Model Exchange: the event indicators, whose sign changes are state events.
+    fn event_indicators(&self, _values: &Values, _z: &mut [f64]) {}
+
+    /// Model Exchange: handle an event at the current time (fmi2NewDiscreteStates).
+    fn update_discrete_states(&mut self, _values: &Values) -> DiscreteUpdate {
+        DiscreteUpdate::default()
     }
 
     /// Write the dynamic state (what [`Model::initialize`] does not rebuild).

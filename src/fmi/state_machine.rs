@@ -2,8 +2,8 @@
 //! legal in which state (`crate::fmi2::state_machine`, `crate::fmi3::state_machine`) is
 //! written with these.
 
-/// The state of a co-simulation FMU instance (FMI 2.0 section 4.2.4; in FMI 3.0 without
-/// event mode, step complete is step mode).
+/// The state of an FMU instance: co-simulation (FMI 2.0 section 4.2.4; in FMI 3.0 without
+/// event mode, step complete is step mode) or Model Exchange (FMI 2.0 section 3.2.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
     /// After fmi2Instantiate or fmi2Reset: parameters and start values may be set.
@@ -20,10 +20,15 @@ pub enum State {
     Error,
     /// A call returned fmi2Fatal: only free remains.
     Fatal,
+    /// Model Exchange: after fmi2ExitInitializationMode or fmi2EnterEventMode, where
+    /// discrete states are updated (fmi2NewDiscreteStates).
+    EventMode,
+    /// Model Exchange: the importer's solver integrates the continuous states.
+    ContinuousTimeMode,
 }
 
 impl State {
-    const fn bit(self) -> u8 {
+    const fn bit(self) -> u16 {
         1 << self as u8
     }
 
@@ -37,6 +42,8 @@ impl State {
             State::Terminated => "terminated",
             State::Error => "error",
             State::Fatal => "fatal",
+            State::EventMode => "event mode",
+            State::ContinuousTimeMode => "continuous-time mode",
         }
     }
 
@@ -52,7 +59,7 @@ impl State {
 }
 
 /// Every state, in declaration order.
-pub const ALL_STATES: [State; 7] = [
+pub const ALL_STATES: [State; 9] = [
     State::Instantiated,
     State::InitializationMode,
     State::StepComplete,
@@ -60,11 +67,13 @@ pub const ALL_STATES: [State; 7] = [
     State::Terminated,
     State::Error,
     State::Fatal,
+    State::EventMode,
+    State::ContinuousTimeMode,
 ];
 
 /// A set of states.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Mask(u8);
+pub struct Mask(u16);
 
 impl Mask {
     /// The set of `states`.
@@ -92,6 +101,8 @@ pub const ALIVE: Mask = Mask::of(&[
     State::StepFailed,
     State::Terminated,
     State::Error,
+    State::EventMode,
+    State::ContinuousTimeMode,
 ]);
 /// Where values can be read: from initialization mode on, errors included.
 pub const READABLE: Mask = Mask::of(&[
@@ -100,12 +111,17 @@ pub const READABLE: Mask = Mask::of(&[
     State::StepFailed,
     State::Terminated,
     State::Error,
+    State::EventMode,
+    State::ContinuousTimeMode,
 ]);
-/// Where parameters and inputs can be written.
+/// Where parameters and inputs can be written (parameters only before initialization
+/// ends: the instance checks each variable's causality).
 pub const WRITABLE: Mask = Mask::of(&[
     State::Instantiated,
     State::InitializationMode,
     State::StepComplete,
+    State::EventMode,
+    State::ContinuousTimeMode,
 ]);
 
 #[cfg(test)]

@@ -88,6 +88,8 @@ impl Unit {
         exponents: [0, 0, -1, 0, 0, 0, 0, 1],
         display_units: &[DEGREE_PER_SECOND],
     };
+    /// Radian per second squared.
+    pub const RADIAN_PER_SECOND_SQUARED: Unit = unit("rad/s2", [0, 0, -2, 0, 0, 0, 0, 1]);
 }
 
 #[cfg(test)]

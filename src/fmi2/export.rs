@@ -1,6 +1,6 @@
 //! [`export_fmu!`](crate::export_fmu): the `extern "C"` fmi2* symbols of one FMU.
 
-/// Export the FMI 2.0 co-simulation functions for the model type `$model` (a
+/// Export the FMI 2.0 functions (co-simulation and Model Exchange) for the model type `$model` (a
 /// [`Model`](crate::fmi2::Model)). Invoke it once, in the FMU's cdylib crate.
 #[macro_export]
 macro_rules! export_fmu {
@@ -392,6 +392,95 @@ macro_rules! export_fmu {
                         |_, _| None,
                     )
                 }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::enter_event_mode::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::new_discrete_states::<M>(c, info) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::enter_continuous_time_mode::<M>(c) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                _no_set_fmu_state_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate_simulation: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::completed_integrator_step::<M>(c, enter_event_mode, terminate_simulation)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::set_time::<M>(c, time) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::set_continuous_states::<M>(c, x, nx) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::get_continuous_states::<M>(c, x, nx) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                dx: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::get_derivatives::<M>(c, dx, nx) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::get_event_indicators::<M>(c, z, ni) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                nominal: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::get_nominals_of_continuous_states::<M>(c, nominal, nx) }
             }
         }
     };

@@ -1,5 +1,5 @@
-//! The C side of the FMI 2.0 layer: every fmi2* function of the co-simulation interface
-//! for a model `M`, over the shared [`crate::fmi::c_api`] and [`Instance`];
+//! The C side of the FMI 2.0 layer: every fmi2* function of the co-simulation and Model
+//! Exchange interfaces for a model `M`, over the shared [`crate::fmi::c_api`] and [`Instance`];
 //! [`export_fmu!`](crate::export_fmu) exports them for one model.
 //!
 //! Each function names itself, passes the states its [`Function`] allows, and maps the
@@ -9,7 +9,7 @@
 use super::state_machine::Function;
 use super::sys::*;
 use crate::fmi::c_api::{self, category_names, out, slice, slice_mut};
-use crate::fmi::instance::{CallError, Instance, Status};
+use crate::fmi::instance::{CallError, Instance, InterfaceType, Status};
 use crate::fmi::interface::{BaseType, FmiVersion, ValueReference};
 use crate::fmi::logging::{self, Defaults, Logger, Sink};
 use crate::fmi::model::Model;
@@ -107,11 +107,23 @@ pub unsafe fn instantiate<M: Model>(
             .tokens
             .get(FmiVersion::Fmi2, || super::guid(M::INTERFACE));
         let given = c_api::string(fmu_guid);
+        let interface_type = if fmu_type == fmi2Type_fmi2CoSimulation {
+            Some(InterfaceType::CoSimulation)
+        } else if fmu_type == fmi2Type_fmi2ModelExchange && M::INTERFACE.model_exchange.is_some() {
+            Some(InterfaceType::ModelExchange)
+        } else {
+            None
+        };
         if name.is_empty() {
             Err("fmi2Instantiate: instanceName must be a non-empty string".to_string())
-        } else if fmu_type != fmi2Type_fmi2CoSimulation {
+        } else if interface_type.is_none() {
+            let offered = if M::INTERFACE.model_exchange.is_some() {
+                format!("fmi2ModelExchange = {fmi2Type_fmi2ModelExchange} or fmi2CoSimulation = {fmi2Type_fmi2CoSimulation}")
+            } else {
+                format!("it is a co-simulation FMU only (fmi2CoSimulation = {fmi2Type_fmi2CoSimulation})")
+            };
             Err(format!(
-                "fmi2Instantiate: fmuType = {fmu_type} is not supported: {model_identifier} is a co-simulation FMU (fmi2CoSimulation = {fmi2Type_fmi2CoSimulation})"
+                "fmi2Instantiate: fmuType = {fmu_type} is not supported by {model_identifier}: {offered}"
             ))
         } else if given.as_deref() != Some(expected) {
             Err(format!(
@@ -119,11 +131,19 @@ pub unsafe fn instantiate<M: Model>(
                 given.as_deref().unwrap_or("NULL")
             ))
         } else {
-            Ok(expected.to_string())
+            Ok((
+                expected.to_string(),
+                interface_type.unwrap_or(InterfaceType::CoSimulation),
+            ))
         }
     }));
     match result {
-        Ok(Ok(guid)) => c_api::new_instance(Instance::<M>::new(logger, logging_on != 0, guid)),
+        Ok(Ok((guid, interface_type))) => c_api::new_instance(Instance::<M>::new(
+            logger,
+            logging_on != 0,
+            guid,
+            interface_type,
+        )),
         Ok(Err(message)) => {
             logger.log(logging::ERROR, &message);
             std::ptr::null_mut()
@@ -571,4 +591,159 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     let bytes = bytes as *const u8;
     c_api::deserialize_fmu_state::<M>(c, Function::FmuState.allowed(), NAME, bytes, size, state)
         .into()
+}
+
+/// fmi2EnterEventMode.
+///
+/// # Safety
+/// As for [`c_api::call`].
+pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    status::<M>(c, Function::EnterEventMode, "fmi2EnterEventMode", |i| {
+        i.enter_event_mode()
+    })
+}
+
+/// fmi2NewDiscreteStates: the event iteration ends in one call (these models have no
+/// discrete states of their own), with the next time event and any request to terminate.
+///
+/// # Safety
+/// `info` must be null or valid for writes.
+pub unsafe fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    const NAME: &str = "fmi2NewDiscreteStates";
+    status::<M>(c, Function::NewDiscreteStates, NAME, |i| {
+        let info = out(info, NAME, "fmi2eventInfo")?;
+        let update = i.new_discrete_states(NAME)?;
+        *info = fmi2EventInfo {
+            newDiscreteStatesNeeded: 0,
+            terminateSimulation: update.terminate.is_some().into(),
+            nominalsOfContinuousStatesChanged: 0,
+            valuesOfContinuousStatesChanged: 0,
+            nextEventTimeDefined: update.next_event_time.is_some().into(),
+            nextEventTime: update.next_event_time.unwrap_or(0.0),
+        };
+        Ok(())
+    })
+}
+
+/// fmi2EnterContinuousTimeMode.
+///
+/// # Safety
+/// As for [`c_api::call`].
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    const NAME: &str = "fmi2EnterContinuousTimeMode";
+    status::<M>(c, Function::EnterContinuousTimeMode, NAME, |i| {
+        i.enter_continuous_time_mode()
+    })
+}
+
+/// fmi2CompletedIntegratorStep: never an event, never a request to terminate.
+///
+/// # Safety
+/// `enter_event_mode` and `terminate_simulation` must be null or valid for writes.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate_simulation: *mut fmi2Boolean,
+) -> fmi2Status {
+    const NAME: &str = "fmi2CompletedIntegratorStep";
+    status::<M>(c, Function::CompletedIntegratorStep, NAME, |i| {
+        let enter = out(enter_event_mode, NAME, "enterEventMode")?;
+        let terminate = out(terminate_simulation, NAME, "terminateSimulation")?;
+        let (event, stop) = i.completed_integrator_step()?;
+        *enter = event.into();
+        *terminate = stop.into();
+        Ok(())
+    })
+}
+
+/// fmi2SetTime.
+///
+/// # Safety
+/// As for [`c_api::call`].
+pub unsafe fn set_time<M: Model>(c: fmi2Component, time: fmi2Real) -> fmi2Status {
+    const NAME: &str = "fmi2SetTime";
+    status::<M>(c, Function::SetTime, NAME, |i| i.set_time(NAME, time))
+}
+
+/// fmi2SetContinuousStates.
+///
+/// # Safety
+/// `x` must point to `nx` elements when `nx > 0`.
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    const NAME: &str = "fmi2SetContinuousStates";
+    status::<M>(c, Function::SetContinuousStates, NAME, |i| {
+        let x = slice(x, nx, NAME, "x[]")?;
+        i.set_continuous_states(NAME, x)
+    })
+}
+
+/// fmi2GetContinuousStates.
+///
+/// # Safety
+/// `x` must point to `nx` writable elements when `nx > 0`.
+pub unsafe fn get_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    const NAME: &str = "fmi2GetContinuousStates";
+    status::<M>(c, Function::GetContinuousStates, NAME, |i| {
+        let x = slice_mut(x, nx, NAME, "x[]")?;
+        i.continuous_states(NAME, x)
+    })
+}
+
+/// fmi2GetDerivatives.
+///
+/// # Safety
+/// `dx` must point to `nx` writable elements when `nx > 0`.
+pub unsafe fn get_derivatives<M: Model>(
+    c: fmi2Component,
+    dx: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    const NAME: &str = "fmi2GetDerivatives";
+    status::<M>(c, Function::GetDerivatives, NAME, |i| {
+        let dx = slice_mut(dx, nx, NAME, "derivatives[]")?;
+        i.derivatives(NAME, dx)
+    })
+}
+
+/// fmi2GetEventIndicators.
+///
+/// # Safety
+/// `z` must point to `ni` writable elements when `ni > 0`.
+pub unsafe fn get_event_indicators<M: Model>(
+    c: fmi2Component,
+    z: *mut fmi2Real,
+    ni: usize,
+) -> fmi2Status {
+    const NAME: &str = "fmi2GetEventIndicators";
+    status::<M>(c, Function::GetContinuousStates, NAME, |i| {
+        let z = slice_mut(z, ni, NAME, "eventIndicators[]")?;
+        i.event_indicators(NAME, z)
+    })
+}
+
+/// fmi2GetNominalsOfContinuousStates.
+///
+/// # Safety
+/// `nominal` must point to `nx` writable elements when `nx > 0`.
+pub unsafe fn get_nominals_of_continuous_states<M: Model>(
+    c: fmi2Component,
+    nominal: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    const NAME: &str = "fmi2GetNominalsOfContinuousStates";
+    status::<M>(c, Function::GetNominals, NAME, |i| {
+        let nominal = slice_mut(nominal, nx, NAME, "x_nominal[]")?;
+        i.nominals(NAME, nominal)
+    })
 }

@@ -8,7 +8,7 @@
 use crate::fmi::fnv1a_128;
 use crate::fmi::logging::LOG_CATEGORIES;
 use crate::fmi::Unit;
-use crate::fmi::{Causality, Interface, Kind, Variability, Variable};
+use crate::fmi::{Causality, Interface, Kind, ValueReference, Variability, Variable};
 use crate::xml::{attr, document, element, empty, Xml};
 
 /// The tool name written into `generationTool`.
@@ -52,9 +52,13 @@ fn write_description(interface: &Interface, guid: &str) -> String {
         attr("description", interface.description),
         attr("generationTool", GENERATION_TOOL),
         attr("variableNamingConvention", "flat"),
-        attr("numberOfEventIndicators", 0),
+        attr(
+            "numberOfEventIndicators",
+            interface.model_exchange.map_or(0, |me| me.event_indicators),
+        ),
     ];
     document("fmiModelDescription", &root, |w| {
+        model_exchange(w, interface);
         co_simulation(w, interface);
         unit_definitions(w, interface);
         type_definitions(w, interface);
@@ -63,6 +67,27 @@ fn write_description(interface: &Interface, guid: &str) -> String {
         model_variables(w, interface);
         model_structure(w, interface);
     })
+}
+
+/// `<ModelExchange>`, for an interface that has one.
+fn model_exchange(w: &mut Xml, interface: &Interface) {
+    if interface.model_exchange.is_none() {
+        return;
+    }
+    empty(
+        w,
+        "ModelExchange",
+        &[
+            attr("modelIdentifier", interface.model_identifier),
+            flag("needsExecutionTool", false),
+            flag("completedIntegratorStepNotNeeded", true),
+            flag("canBeInstantiatedOnlyOncePerProcess", false),
+            flag("canNotUseMemoryManagementFunctions", true),
+            flag("canGetAndSetFMUstate", true),
+            flag("canSerializeFMUstate", true),
+            flag("providesDirectionalDerivative", false),
+        ],
+    );
 }
 
 fn co_simulation(w: &mut Xml, interface: &Interface) {
@@ -200,7 +225,7 @@ pub(crate) fn initial_name(c: Causality) -> Option<&'static str> {
 fn model_variables(w: &mut Xml, interface: &Interface) {
     element(w, "ModelVariables", &[], |w| {
         for v in interface.variables {
-            scalar_variable(w, v);
+            scalar_variable(w, interface, v);
         }
     });
 }
@@ -221,9 +246,15 @@ pub(crate) fn variable_attributes(v: &Variable) -> Vec<(&'static str, String)> {
     attributes
 }
 
-fn scalar_variable(w: &mut Xml, v: &Variable) {
+fn scalar_variable(w: &mut Xml, interface: &Interface, v: &Variable) {
     element(w, "ScalarVariable", &variable_attributes(v), |w| {
-        let (name, attributes) = type_element(v);
+        let (name, mut attributes) = type_element(v);
+        // A state's derivative names the state by its 1-based index.
+        if let Some(me) = interface.model_exchange {
+            if let Some(k) = me.derivative_of(v.vr) {
+                attributes.push(attr("derivative", me.states[k].state + 1));
+            }
+        }
         empty(w, name, &attributes);
     });
 }
@@ -294,6 +325,20 @@ fn index(interface: &Interface, name: &str) -> usize {
         .expect("Interface::validate checks that dependencies name variables")
 }
 
+/// The continuous states an output depends on, for Model Exchange: a state output on
+/// itself, any other output on every state (a safe over-approximation).
+fn state_dependencies<'a>(
+    interface: &'a Interface,
+    v: &'a Variable,
+) -> impl Iterator<Item = ValueReference> + 'a {
+    let states = interface.model_exchange.map_or(&[][..], |me| me.states);
+    let is_state = states.iter().any(|s| s.state == v.vr);
+    states
+        .iter()
+        .map(|s| s.state)
+        .filter(move |&vr| !is_state || vr == v.vr)
+}
+
 fn model_structure(w: &mut Xml, interface: &Interface) {
     element(w, "ModelStructure", &[], |w| {
         let outputs: Vec<&Variable> = interface
@@ -304,16 +349,24 @@ fn model_structure(w: &mut Xml, interface: &Interface) {
         if !outputs.is_empty() {
             element(w, "Outputs", &[], |w| {
                 for v in &outputs {
-                    let deps: Vec<String> = v
+                    let mut deps: Vec<String> = v
                         .depends_on
                         .iter()
                         .map(|d| index(interface, d).to_string())
                         .collect();
+                    deps.extend(state_dependencies(interface, v).map(|vr| (vr + 1).to_string()));
                     let attributes = [
                         attr("index", index(interface, v.name)),
                         attr("dependencies", deps.join(" ")),
                     ];
                     empty(w, "Unknown", &attributes);
+                }
+            });
+        }
+        if let Some(me) = interface.model_exchange.filter(|me| !me.states.is_empty()) {
+            element(w, "Derivatives", &[], |w| {
+                for s in me.states {
+                    empty(w, "Unknown", &[attr("index", s.derivative + 1)]);
                 }
             });
         }

@@ -1,5 +1,7 @@
-//! The FMI 2.0 co-simulation state machine: for every function, the states in which a
-//! call is legal (FMI 2.0 standard, section 4.2.4).
+//! The FMI 2.0 state machines of co-simulation and Model Exchange: for every function,
+//! the states in which a call is legal (FMI 2.0 standard, sections 4.2.4 and 3.2.3). A
+//! co-simulation instance never reaches event or continuous-time mode and a Model
+//! Exchange instance never reaches step complete, so one table serves both.
 
 use crate::fmi::state_machine::{Mask, State, ALIVE, READABLE, WRITABLE};
 
@@ -9,7 +11,10 @@ use State::*;
 const STATUS: Mask = Mask::of(&[StepComplete, StepFailed, Terminated]);
 const NOWHERE: Mask = Mask::of(&[]);
 
-/// The instance functions of the FMI 2.0 co-simulation API.
+/// Where Model Exchange reads states, derivatives and event indicators.
+const ME_READABLE: Mask = Mask::of(&[EventMode, ContinuousTimeMode, Terminated, Error]);
+
+/// The instance functions of the FMI 2.0 API.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Function {
     /// fmi2SetDebugLogging
@@ -42,6 +47,24 @@ pub enum Function {
     CancelStep,
     /// fmi2GetStatus, fmi2GetRealStatus, fmi2GetIntegerStatus, fmi2GetBooleanStatus, fmi2GetStringStatus
     GetStatus,
+    /// fmi2EnterEventMode
+    EnterEventMode,
+    /// fmi2NewDiscreteStates
+    NewDiscreteStates,
+    /// fmi2EnterContinuousTimeMode
+    EnterContinuousTimeMode,
+    /// fmi2CompletedIntegratorStep
+    CompletedIntegratorStep,
+    /// fmi2SetTime
+    SetTime,
+    /// fmi2SetContinuousStates
+    SetContinuousStates,
+    /// fmi2GetContinuousStates, fmi2GetEventIndicators
+    GetContinuousStates,
+    /// fmi2GetDerivatives
+    GetDerivatives,
+    /// fmi2GetNominalsOfContinuousStates
+    GetNominals,
 }
 
 impl Function {
@@ -56,16 +79,49 @@ impl Function {
             Function::ExitInitializationMode => Mask::of(&[InitializationMode]),
             // Terminate is also accepted after an error so that a master's clean-up
             // path (terminate, then free) does not fail a second time.
-            Function::Terminate => Mask::of(&[StepComplete, StepFailed, Error]),
+            Function::Terminate => Mask::of(&[
+                StepComplete,
+                StepFailed,
+                EventMode,
+                ContinuousTimeMode,
+                Error,
+            ]),
             Function::GetValues | Function::GetDirectionalDerivative => READABLE,
             Function::GetRealOutputDerivatives => {
                 Mask::of(&[StepComplete, StepFailed, Terminated, Error])
             }
-            Function::SetValues | Function::SetRealInputDerivatives => WRITABLE,
+            Function::SetValues => WRITABLE,
+            Function::SetRealInputDerivatives => {
+                Mask::of(&[Instantiated, InitializationMode, StepComplete])
+            }
             Function::DoStep => Mask::of(&[StepComplete]),
             // This FMU never returns fmi2Pending, so no step is ever in progress.
             Function::CancelStep => NOWHERE,
             Function::GetStatus => STATUS,
+            Function::EnterEventMode | Function::SetTime => {
+                Mask::of(&[EventMode, ContinuousTimeMode])
+            }
+            Function::NewDiscreteStates | Function::EnterContinuousTimeMode => {
+                Mask::of(&[EventMode])
+            }
+            Function::CompletedIntegratorStep | Function::SetContinuousStates => {
+                Mask::of(&[ContinuousTimeMode])
+            }
+            Function::GetContinuousStates => Mask::of(&[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ]),
+            Function::GetDerivatives => ME_READABLE,
+            Function::GetNominals => Mask::of(&[
+                Instantiated,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ]),
         }
     }
 }
@@ -90,6 +146,22 @@ mod tests {
         ];
         for f in functions {
             assert!(!f.allowed().contains(Fatal), "{f:?}");
+        }
+    }
+
+    #[test]
+    fn model_exchange_moves_states_only_in_continuous_time_mode() {
+        // FMI 2.0 section 3.2.3: the solver sets states in continuous-time mode only, and
+        // the event iteration runs in event mode only.
+        for s in ALL_STATES {
+            assert_eq!(
+                Function::SetContinuousStates.allowed().contains(s),
+                s == ContinuousTimeMode
+            );
+            assert_eq!(
+                Function::NewDiscreteStates.allowed().contains(s),
+                s == EventMode
+            );
         }
     }
 

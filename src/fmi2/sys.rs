@@ -103,3 +103,21 @@ pub struct fmi2CallbackFunctions {
     /// Passed back as the first argument of `logger` and `stepFinished`.
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
+
+/// What fmi2NewDiscreteStates reports about the event iteration (Model Exchange).
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct fmi2EventInfo {
+    /// Whether the event iteration must go on (another fmi2NewDiscreteStates).
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    /// Whether the FMU wants the simulation to end.
+    pub terminateSimulation: fmi2Boolean,
+    /// Whether the nominals of the continuous states changed.
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    /// Whether the continuous states changed (a re-initialization).
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    /// Whether `nextEventTime` holds the next time event.
+    pub nextEventTimeDefined: fmi2Boolean,
+    /// The next time event, where `nextEventTimeDefined`.
+    pub nextEventTime: fmi2Real,
+}

@@ -12,7 +12,7 @@ use super::model_description::time_value_reference;
 use super::state_machine::Function;
 use super::sys::*;
 use crate::fmi::c_api::{self, category_names, out, slice, slice_mut};
-use crate::fmi::instance::{CallError, CallResult, Instance, Status};
+use crate::fmi::instance::{CallError, CallResult, Instance, InterfaceType, Status};
 use crate::fmi::interface::{BaseType, FmiVersion};
 use crate::fmi::logging::{self, Defaults, Logger, Sink};
 use crate::fmi::model::Model;
@@ -109,7 +109,12 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
         }
     }));
     match result {
-        Ok(Ok(token)) => c_api::new_instance(Instance::<M>::new(logger, logging_on, token)),
+        Ok(Ok(token)) => c_api::new_instance(Instance::<M>::new(
+            logger,
+            logging_on,
+            token,
+            InterfaceType::CoSimulation,
+        )),
         Ok(Err(message)) => {
             logger.log(logging::ERROR, &message);
             std::ptr::null_mut()

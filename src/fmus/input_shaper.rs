@@ -240,6 +240,7 @@ static INTERFACE: Interface = Interface {
     },
     can_interpolate_inputs: true,
     max_output_derivative_order: 1,
+    model_exchange: None,
     tokens: TokenCache::new(),
 };
 

@@ -3,9 +3,10 @@
 //! point.
 
 use crate::fmi::{
-    DefaultExperiment, Interface, Model, ModelError, SnapshotError, StateReader, StateWriter,
-    TokenCache, Unit, ValueReference, Values, Variable,
+    DefaultExperiment, DiscreteUpdate, Interface, Model, ModelError, ModelExchange, SnapshotError,
+    StateReader, StateWriter, TokenCache, Unit, ValueReference, Values, Variable,
 };
+use crate::instant;
 use crate::profile::{Hoist, HoistParams, Profile, ProfileParams, Sample};
 
 /// Value references of the MotionProfile FMU (their positions in [`VARIABLES`]).
@@ -118,6 +119,12 @@ static INTERFACE: Interface = Interface {
     },
     can_interpolate_inputs: false,
     max_output_derivative_order: 2,
+    // No continuous states: the references are closed-form functions of time, whose
+    // corners are time events.
+    model_exchange: Some(ModelExchange {
+        states: &[],
+        event_indicators: 0,
+    }),
     tokens: TokenCache::new(),
 };
 
@@ -226,6 +233,36 @@ impl Model for MotionProfile {
         }
         self.time = t + h;
         Ok(())
+    }
+
+    /// The cruise extension reads its inputs at communication points, which Model
+    /// Exchange does not have.
+    fn check_model_exchange(&self, values: &Values) -> Result<(), ModelError> {
+        if values.boolean(vr::EXTEND_CRUISE) {
+            return Err(ModelError::error(
+                "extend_cruise = true is not allowed in Model Exchange: the extension is taken at communication points (co-simulation only); the allowed value is false",
+            ));
+        }
+        Ok(())
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+    }
+
+    /// The next corner of the travel or the hoist after now is a time event.
+    fn update_discrete_states(&mut self, _values: &Values) -> DiscreteUpdate {
+        let now = self.time;
+        let next_event_time = self
+            .profile
+            .corners()
+            .chain(self.hoist.corners())
+            .filter(|&c| c > now && !instant::same(c, now))
+            .min_by(f64::total_cmp);
+        DiscreteUpdate {
+            next_event_time,
+            terminate: None,
+        }
     }
 
     fn save(&self, out: &mut StateWriter) {

@@ -2,10 +2,12 @@
 //! drive control, integrated inside each communication step.
 
 use crate::crane::rigging::Rigging;
+use crate::crane::CONTINUOUS_STATES;
 use crate::crane::{Crane, CraneError, CraneParams, DriveInputs, DriveMode, InputValues, Solver};
 use crate::fmi::{
-    DefaultExperiment, EnumerationItem, EnumerationType, Interface, Model, ModelError,
-    SnapshotError, StateReader, StateWriter, TokenCache, Unit, ValueReference, Values, Variable,
+    ContinuousState, DefaultExperiment, DiscreteUpdate, EnumerationItem, EnumerationType,
+    Interface, Model, ModelError, ModelExchange, SnapshotError, StateReader, StateWriter,
+    TokenCache, Unit, ValueReference, Values, Variable,
 };
 use crate::validation::{between, non_negative, RangeError};
 use std::f64::consts::FRAC_PI_2;
@@ -119,6 +121,26 @@ pub mod vr {
     pub const F_MODE1: ValueReference = 51;
     /// `f_mode2`: the higher small-swing mode frequency (0 without rigging).
     pub const F_MODE2: ValueReference = 52;
+    /// `l_ddot`: rope acceleration, the derivative of `l_dot`.
+    pub const L_DDOT: ValueReference = 53;
+    /// `omega_phi_x`: rate of `phi_x`.
+    pub const OMEGA_PHI_X: ValueReference = 54;
+    /// `omega_phi_y`: rate of `phi_y`.
+    pub const OMEGA_PHI_Y: ValueReference = 55;
+    /// `der(v_x)`: girder acceleration.
+    pub const DER_V_X: ValueReference = 56;
+    /// `der(v_y)`: trolley acceleration.
+    pub const DER_V_Y: ValueReference = 57;
+    /// `der(omega_x)`: angular acceleration of `theta_x`.
+    pub const DER_OMEGA_X: ValueReference = 58;
+    /// `der(omega_y)`: angular acceleration of `theta_y`.
+    pub const DER_OMEGA_Y: ValueReference = 59;
+    /// `der(l_rope)`: the rope speed.
+    pub const DER_L_ROPE: ValueReference = 60;
+    /// `der(omega_phi_x)`: angular acceleration of `phi_x`.
+    pub const DER_OMEGA_PHI_X: ValueReference = 61;
+    /// `der(omega_phi_y)`: angular acceleration of `phi_y`.
+    pub const DER_OMEGA_PHI_Y: ValueReference = 62;
 }
 
 const fn item(name: &'static str, description: &'static str) -> EnumerationItem {
@@ -149,7 +171,7 @@ pub static SOLVER: EnumerationType = EnumerationType {
 /// What `f_max` allows: the FMI value 0 stands for the crane's "no limit".
 const F_MAX_ALLOWED: &str = "[0, inf), where 0 means no limit";
 
-static VARIABLES: [Variable; 53] = [
+static VARIABLES: [Variable; 63] = [
     Variable::enumeration_parameter("mode", vr::MODE, &DRIVE_MODE, 1, "Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)"),
     Variable::real_parameter("M_x", vr::M_X, 10_000.0, "Mass moving along x (girder), payload excluded (> 0)")
         .unit(Unit::KILOGRAM)
@@ -246,10 +268,10 @@ static VARIABLES: [Variable; 53] = [
     // the payload at nonzero angles and to l_dot through the hoisting terms.
     Variable::real_output("F_x", vr::F_X, "Drive force on the girder: after saturation (position, force mode) or the force that realises a_x (kinematic mode)")
         .unit(Unit::NEWTON)
-        .depends_on(&["x_ref", "f_x", "a_x", "a_y", "l_dot"]),
+        .depends_on(&["x_ref", "f_x", "a_x", "a_y", "l_dot", "l_ddot"]),
     Variable::real_output("F_y", vr::F_Y, "Drive force on the trolley: after saturation (position, force mode) or the force that realises a_y (kinematic mode)")
         .unit(Unit::NEWTON)
-        .depends_on(&["y_ref", "f_y", "a_x", "a_y", "l_dot"]),
+        .depends_on(&["y_ref", "f_y", "a_x", "a_y", "l_dot", "l_ddot"]),
     // The payload's velocity includes l_dot along the rope.
     Variable::real_output("E", vr::E, "Total mechanical energy T + V, zero potential at the suspension height; the winch adds -T_rope l_dot to dE/dt")
         .unit(Unit::JOULE)
@@ -269,7 +291,7 @@ static VARIABLES: [Variable; 53] = [
     // The tension follows the cart accelerations (the drive inputs) and the hoisting terms.
     Variable::real_output("T_rope", vr::T_ROPE, "Rope tension: m g for a payload hanging at rest ((m_hook + m) g with rigging), m (g - l'') when paying out at acceleration l''")
         .unit(Unit::NEWTON)
-        .depends_on(&["x_ref", "y_ref", "f_x", "f_y", "a_x", "a_y", "l_dot"]),
+        .depends_on(&["x_ref", "y_ref", "f_x", "f_y", "a_x", "a_y", "l_dot", "l_ddot"]),
     Variable::enumeration_alias("mode_item", vr::MODE_ITEM, &DRIVE_MODE, "mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it"),
     Variable::enumeration_alias("solver_item", vr::SOLVER_ITEM, &SOLVER, "solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it"),
     Variable::real_parameter("m_hook", vr::M_HOOK, 0.0, "Hook block mass (>= 0; > 0 with rigging): a point mass at the end of the hoist rope. Without rigging it adds to the payload")
@@ -288,6 +310,66 @@ static VARIABLES: [Variable; 53] = [
         .unit(Unit::HERTZ),
     Variable::real_output("f_mode2", vr::F_MODE2, "Higher small-swing mode frequency at the current rope length, the carts held (0 without rigging)")
         .unit(Unit::HERTZ),
+    Variable::real_input("l_ddot", vr::L_DDOT, 0.0, "Rope acceleration, the derivative of l_dot (e.g. MotionProfile's l_ddot_ref). Model Exchange needs it, as the FMU cannot see l_dot's derivative there; in co-simulation it extrapolates l_dot over a step where the master gives l_dot no input derivative")
+        .unit(Unit::METRE_PER_SECOND_SQUARED),
+    Variable::real_output("omega_phi_x", vr::OMEGA_PHI_X, "Rate of the rigging angle phi_x (omega_x without rigging)")
+        .unit(Unit::RADIAN_PER_SECOND)
+        .display_unit("deg/s"),
+    Variable::real_output("omega_phi_y", vr::OMEGA_PHI_Y, "Rate of the rigging angle phi_y (omega_y without rigging)")
+        .unit(Unit::RADIAN_PER_SECOND)
+        .display_unit("deg/s"),
+    // The state derivatives (Model Exchange); the accelerations follow the drive inputs
+    // as the forces do.
+    Variable::real_output("der(v_x)", vr::DER_V_X, "Girder acceleration, the derivative of v_x")
+        .unit(Unit::METRE_PER_SECOND_SQUARED)
+        .depends_on(&ACCELERATION_INPUTS),
+    Variable::real_output("der(v_y)", vr::DER_V_Y, "Trolley acceleration, the derivative of v_y")
+        .unit(Unit::METRE_PER_SECOND_SQUARED)
+        .depends_on(&ACCELERATION_INPUTS),
+    Variable::real_output("der(omega_x)", vr::DER_OMEGA_X, "Angular acceleration of theta_x, the derivative of omega_x")
+        .unit(Unit::RADIAN_PER_SECOND_SQUARED)
+        .depends_on(&ACCELERATION_INPUTS),
+    Variable::real_output("der(omega_y)", vr::DER_OMEGA_Y, "Angular acceleration of theta_y, the derivative of omega_y")
+        .unit(Unit::RADIAN_PER_SECOND_SQUARED)
+        .depends_on(&ACCELERATION_INPUTS),
+    Variable::real_output("der(l_rope)", vr::DER_L_ROPE, "Rate of the rope length, the derivative of l_rope: l_dot")
+        .unit(Unit::METRE_PER_SECOND)
+        .depends_on(&["l_dot"]),
+    Variable::real_output("der(omega_phi_x)", vr::DER_OMEGA_PHI_X, "Angular acceleration of phi_x, the derivative of omega_phi_x")
+        .unit(Unit::RADIAN_PER_SECOND_SQUARED)
+        .depends_on(&ACCELERATION_INPUTS),
+    Variable::real_output("der(omega_phi_y)", vr::DER_OMEGA_PHI_Y, "Angular acceleration of phi_y, the derivative of omega_phi_y")
+        .unit(Unit::RADIAN_PER_SECOND_SQUARED)
+        .depends_on(&ACCELERATION_INPUTS),
+];
+
+/// The inputs every acceleration follows directly: the drive inputs and the hoist's.
+const ACCELERATION_INPUTS: [&str; 8] = [
+    "x_ref", "y_ref", "f_x", "f_y", "a_x", "a_y", "l_dot", "l_ddot",
+];
+
+/// A continuous state and its derivative.
+const fn state(state: ValueReference, derivative: ValueReference) -> ContinuousState {
+    ContinuousState { state, derivative }
+}
+
+/// The continuous states of Model Exchange, in the order of [`Crane::continuous_state`]:
+/// the carts and the rope angles with their rates, the rope length, and the rigging's
+/// angles and rates (without rigging they copy the rope's).
+static STATES: [ContinuousState; CONTINUOUS_STATES] = [
+    state(vr::X, vr::V_X),
+    state(vr::Y, vr::V_Y),
+    state(vr::THETA_X, vr::OMEGA_X),
+    state(vr::THETA_Y, vr::OMEGA_Y),
+    state(vr::V_X, vr::DER_V_X),
+    state(vr::V_Y, vr::DER_V_Y),
+    state(vr::OMEGA_X, vr::DER_OMEGA_X),
+    state(vr::OMEGA_Y, vr::DER_OMEGA_Y),
+    state(vr::L_ROPE, vr::DER_L_ROPE),
+    state(vr::PHI_X, vr::OMEGA_PHI_X),
+    state(vr::PHI_Y, vr::OMEGA_PHI_Y),
+    state(vr::OMEGA_PHI_X, vr::DER_OMEGA_PHI_X),
+    state(vr::OMEGA_PHI_Y, vr::DER_OMEGA_PHI_Y),
 ];
 
 static INTERFACE: Interface = Interface {
@@ -302,6 +384,11 @@ static INTERFACE: Interface = Interface {
     },
     can_interpolate_inputs: true,
     max_output_derivative_order: 0,
+    model_exchange: Some(ModelExchange {
+        states: &STATES,
+        // l_rope - l_min and l_max - l_rope.
+        event_indicators: 2,
+    }),
     tokens: TokenCache::new(),
 };
 
@@ -388,13 +475,22 @@ fn inputs(values: &Values, read: fn(&Values, ValueReference) -> f64) -> InputVal
     }
 }
 
-/// The inputs in `values` with their slopes.
+/// The inputs in `values` with their slopes. The slope of `l_dot` (the rope's
+/// acceleration) is its input derivative where the master gives one, else `l_ddot`.
 fn drive_inputs(values: &Values) -> DriveInputs {
+    let mut slope = inputs(values, Values::slope);
+    if slope.l_dot == 0.0 {
+        slope.l_dot = values.real(vr::L_DDOT);
+    }
     DriveInputs {
         value: inputs(values, Values::real),
-        slope: inputs(values, Values::slope),
+        slope,
     }
 }
+
+/// Where the rope counts as at a limit in an event (the solver locates the crossing to
+/// within its tolerance).
+const LIMIT_REACHED: f64 = 1e-9;
 
 /// The drive mode and the integrator selected by `values`.
 fn settings(values: &Values) -> Result<(DriveMode, Solver), ModelError> {
@@ -468,6 +564,15 @@ impl Model for OverheadCrane {
             (vr::PHI_Y, o.phi_y),
             (vr::F_MODE1, o.mode_frequencies[0]),
             (vr::F_MODE2, o.mode_frequencies[1]),
+            (vr::OMEGA_PHI_X, o.omega_phi[0]),
+            (vr::OMEGA_PHI_Y, o.omega_phi[1]),
+            (vr::DER_V_X, o.accelerations[0]),
+            (vr::DER_V_Y, o.accelerations[1]),
+            (vr::DER_OMEGA_X, o.accelerations[2]),
+            (vr::DER_OMEGA_Y, o.accelerations[3]),
+            (vr::DER_L_ROPE, values.real(vr::L_DOT)),
+            (vr::DER_OMEGA_PHI_X, o.accelerations[4]),
+            (vr::DER_OMEGA_PHI_Y, o.accelerations[5]),
         ];
         for (vr, value) in outputs {
             values.set_real(vr, value);
@@ -485,6 +590,52 @@ impl Model for OverheadCrane {
                 // A bad input or a rope limit: the master must change its inputs.
                 _ => ModelError::error(format!("the step from t = {t}: {e}")),
             })
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.crane.set_time(t);
+    }
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        x.copy_from_slice(&self.crane.continuous_state());
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        if let Ok(x) = x.try_into() {
+            self.crane.set_continuous_state(x);
+        }
+    }
+
+    fn derivatives(&self, values: &Values, dx: &mut [f64]) {
+        dx.copy_from_slice(&self.crane.continuous_derivative(&drive_inputs(values)));
+    }
+
+    fn event_indicators(&self, _values: &Values, z: &mut [f64]) {
+        z.copy_from_slice(&self.crane.rope_limit_margins());
+    }
+
+    /// At a rope limit with the rope still moving past it, the simulation ends, as a
+    /// co-simulation step past the limit is refused.
+    fn update_discrete_states(&mut self, values: &Values) -> DiscreteUpdate {
+        let l_dot = values.real(vr::L_DOT);
+        let [to_min, to_max] = self.crane.rope_limit_margins();
+        let p = self.crane.params();
+        let reached = if to_min <= LIMIT_REACHED && l_dot < 0.0 {
+            Some(("l_min", p.l_min))
+        } else if to_max <= LIMIT_REACHED && l_dot > 0.0 {
+            Some(("l_max", p.l_max))
+        } else {
+            None
+        };
+        DiscreteUpdate {
+            next_event_time: None,
+            terminate: reached.map(|(name, limit)| {
+                format!(
+                    "the rope reached {name} = {limit} m at t = {} with l_dot = {l_dot} m/s",
+                    self.crane.time()
+                )
+            }),
+        }
     }
 
     fn save(&self, out: &mut StateWriter) {

@@ -119,6 +119,21 @@ impl Hoist {
         }
     }
 
+    /// The times where the rope speed's derivatives jump: the edges of both blends (the
+    /// blends' centres when they are steps); none without a hoist \[s\].
+    pub fn corners(&self) -> Vec<f64> {
+        if self.speed == 0.0 {
+            return Vec::new();
+        }
+        let half = 0.5 * self.blend;
+        vec![
+            self.begin - half,
+            self.begin + half,
+            self.end - half,
+            self.end + half,
+        ]
+    }
+
     /// The rope speed's second and third derivatives at `t` (\[m/s^3\], \[m/s^4\]): those
     /// of the cosine blends, zero outside them.
     pub fn higher_derivatives(&self, t: f64) -> [f64; 2] {

@@ -97,6 +97,12 @@ impl Profile {
         [self.x.sample(tau), self.y.sample(tau)]
     }
 
+    /// The times where an axis's acceleration jumps (its [`Trapezoid::corners`]) \[s\].
+    pub fn corners(&self) -> impl Iterator<Item = f64> + '_ {
+        let (x, y) = (self.x.corners(), self.y.corners());
+        x.into_iter().chain(y).map(|tau| self.t_start + tau)
+    }
+
     /// Time from `t_start` until both axes are at rest at their targets \[s\].
     pub fn duration(&self) -> f64 {
         self.x.duration().max(self.y.duration())

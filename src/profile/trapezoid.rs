@@ -104,6 +104,12 @@ impl Trapezoid {
         self.ramp + self.cruise + self.ramp
     }
 
+    /// The times from the start where the acceleration jumps: the start, the end of the
+    /// ramp, the start of the braking and the end \[s\].
+    pub fn corners(&self) -> [f64; 4] {
+        [0.0, self.ramp, self.braking_start(), self.duration()]
+    }
+
     /// Whether the move has ended at `tau` (then [`Trapezoid::sample`] is at rest at the
     /// target).
     pub fn is_done(&self, tau: f64) -> bool {

@@ -14,7 +14,8 @@ from conftest import ROOT, fmu_path
 FMUS = ["InputShaper", "OverheadCrane", "MotionProfile"]
 
 # FMI 2.0 (fmi2Functions.h): the functions common to both interface types, then those of
-# co-simulation. Nothing else may be exported.
+# co-simulation and of Model Exchange. Every FMU exports all of them (one export macro;
+# InputShaper refuses to be instantiated for Model Exchange), and nothing else.
 COMMON = """
     GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment
     EnterInitializationMode ExitInitializationMode Terminate Reset
@@ -26,7 +27,12 @@ CO_SIMULATION = """
     SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep
     GetStatus GetRealStatus GetIntegerStatus GetBooleanStatus GetStringStatus
 """
-FMI2_FUNCTIONS = {"fmi2" + name for name in (COMMON + CO_SIMULATION).split()}
+MODEL_EXCHANGE = """
+    EnterEventMode NewDiscreteStates EnterContinuousTimeMode CompletedIntegratorStep
+    SetTime SetContinuousStates GetDerivatives GetEventIndicators GetContinuousStates
+    GetNominalsOfContinuousStates
+"""
+FMI2_FUNCTIONS = {"fmi2" + name for name in (COMMON + CO_SIMULATION + MODEL_EXCHANGE).split()}
 
 
 PLATFORMS = {"linux64": "so", "win64": "dll"}
@@ -90,8 +96,8 @@ def pe_tables(path):
 
 @pytest.mark.parametrize("platform", PLATFORMS)
 @pytest.mark.parametrize("name", FMUS)
-def test_library_exports_exactly_the_fmi2_co_simulation_functions(name, platform, tmp_path):
-    assert len(FMI2_FUNCTIONS) == 34
+def test_library_exports_exactly_the_fmi2_functions(name, platform, tmp_path):
+    assert len(FMI2_FUNCTIONS) == 44
     with zipfile.ZipFile(fmu_path(name)) as z:
         path = z.extract(library(name, platform), tmp_path)
     symbols = elf_exports(path) if platform == "linux64" else pe_tables(path)[0]

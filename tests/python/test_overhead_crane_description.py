@@ -33,12 +33,25 @@ PARAMETERS = {
     "m_hook": (0.0, "kg"),
     "l_rigging": (0.0, "m"),
 }
-INPUTS = {"x_ref": "m", "y_ref": "m", "f_x": "N", "f_y": "N", "a_x": "m/s2", "a_y": "m/s2", "l_dot": "m/s"}
+INPUTS = {
+    "x_ref": "m", "y_ref": "m", "f_x": "N", "f_y": "N", "a_x": "m/s2", "a_y": "m/s2",
+    "l_dot": "m/s", "l_ddot": "m/s2",
+}
 OUTPUTS = {
     "x": "m", "y": "m", "v_x": "m/s", "v_y": "m/s", "theta_x": "rad", "theta_y": "rad",
     "omega_x": "rad/s", "omega_y": "rad/s", "x_p": "m", "y_p": "m", "z_p": "m",
     "F_x": "N", "F_y": "N", "E": "J", "l_rope": "m", "f_pendulum": "Hz", "T_rope": "N",
     "phi_x": "rad", "phi_y": "rad", "f_mode1": "Hz", "f_mode2": "Hz",
+    "omega_phi_x": "rad/s", "omega_phi_y": "rad/s",
+    "der(v_x)": "m/s2", "der(v_y)": "m/s2", "der(omega_x)": "rad/s2", "der(omega_y)": "rad/s2",
+    "der(l_rope)": "m/s", "der(omega_phi_x)": "rad/s2", "der(omega_phi_y)": "rad/s2",
+}
+# Model Exchange: each continuous state and the output that is its derivative.
+STATES = {
+    "x": "v_x", "y": "v_y", "theta_x": "omega_x", "theta_y": "omega_y",
+    "v_x": "der(v_x)", "v_y": "der(v_y)", "omega_x": "der(omega_x)", "omega_y": "der(omega_y)",
+    "l_rope": "der(l_rope)", "phi_x": "omega_phi_x", "phi_y": "omega_phi_y",
+    "omega_phi_x": "der(omega_phi_x)", "omega_phi_y": "der(omega_phi_y)",
 }
 
 
@@ -110,13 +123,37 @@ def test_only_the_forces_tension_and_energy_have_direct_feedthrough(md):
     # terms (kinematic mode): the union over the modes. The tension follows the cart
     # accelerations and the hoisting; E includes the payload's speed l_dot along the rope.
     # Everything else is a function of the state.
-    deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
-    assert deps.pop("F_x") == ["a_x", "a_y", "f_x", "l_dot", "x_ref"]
-    assert deps.pop("F_y") == ["a_x", "a_y", "f_y", "l_dot", "y_ref"]
+    # The accelerations (the state derivatives) follow every drive input as the tension
+    # does, and der(l_rope) is l_dot. l_ddot is the rope's acceleration, which enters the
+    # forces and the tension.
+    deps = {
+        u.variable.name: sorted(d.name for d in u.dependencies if d.causality == "input")
+        for u in md.outputs
+    }
+    assert deps.pop("F_x") == ["a_x", "a_y", "f_x", "l_ddot", "l_dot", "x_ref"]
+    assert deps.pop("F_y") == ["a_x", "a_y", "f_y", "l_ddot", "l_dot", "y_ref"]
     assert deps.pop("T_rope") == sorted(INPUTS)
     assert deps.pop("E") == ["l_dot"]
-    assert deps == {name: [] for name in OUTPUTS if name not in ("F_x", "F_y", "T_rope", "E")}
+    assert deps.pop("der(l_rope)") == ["l_dot"]
+    for name in [n for n in OUTPUTS if n.startswith("der(") and n != "der(l_rope)"]:
+        assert deps.pop(name) == sorted(INPUTS), name
+    assert deps == {name: [] for name in deps}
     assert {u.variable.name for u in md.initialUnknowns} == set(OUTPUTS)
+
+
+def test_model_exchange_declares_the_states_their_derivatives_and_the_rope_limits(md):
+    # 13 states in the order of fmi2GetContinuousStates; the two event indicators are the
+    # distances to l_min and l_max.
+    assert md.modelExchange is not None and md.coSimulation is not None
+    assert md.numberOfContinuousStates == 13 and md.numberOfEventIndicators == 2
+    pairs = [(u.variable.derivative.name, u.variable.name) for u in md.derivatives]
+    assert pairs == list(STATES.items())
+    # An output that is a state depends on itself; any other output on all the states
+    # (an over-approximation that Model Exchange importers may rely on).
+    for u in md.outputs:
+        states = sorted(d.name for d in u.dependencies if d.causality != "input")
+        expected = [u.variable.name] if u.variable.name in STATES else sorted(STATES)
+        assert states == expected, u.variable.name
 
 
 def test_capabilities_and_default_experiment(md):

@@ -1,0 +1,154 @@
+//! The Model Exchange half of an [`Instance`]: time, continuous states, derivatives,
+//! event indicators and the event iteration, for an importer whose own solver integrates
+//! the model (FMI 2.0 chapter 3). The state machine, the value access, the FMU state and
+//! the one place that turns errors into statuses are the co-simulation instance's.
+
+use super::instance::{CallError, CallResult, Instance};
+use super::interface::ModelExchange;
+use super::model::{DiscreteUpdate, Model};
+use super::state_machine::State;
+
+/// What fmi2CompletedIntegratorStep answers: `(enterEventMode, terminateSimulation)`.
+pub type StepOutcome = (bool, bool);
+
+impl<M: Model> Instance<M> {
+    /// The Model Exchange interface, or the error of the API function `name`.
+    fn exchange(name: &str) -> CallResult<&'static ModelExchange> {
+        M::INTERFACE.model_exchange.as_ref().ok_or_else(|| {
+            CallError::Error(format!(
+                "{name}: {} has no Model Exchange interface",
+                M::INTERFACE.model_identifier
+            ))
+        })
+    }
+
+    /// Check that `len` (the `nx` or `ni` argument of the API function `name`) is the
+    /// `expected` number of `what`.
+    fn check_count(name: &str, len: usize, expected: usize, what: &str) -> CallResult {
+        if len == expected {
+            Ok(())
+        } else {
+            Err(CallError::Error(format!(
+                "{name}: {len} {what} asked for; {} has {expected}",
+                M::INTERFACE.model_identifier
+            )))
+        }
+    }
+
+    /// fmi2EnterEventMode.
+    pub fn enter_event_mode(&mut self) -> CallResult {
+        self.now.state = State::EventMode;
+        Ok(())
+    }
+
+    /// fmi2EnterContinuousTimeMode.
+    pub fn enter_continuous_time_mode(&mut self) -> CallResult {
+        self.now.state = State::ContinuousTimeMode;
+        Ok(())
+    }
+
+    /// fmi2CompletedIntegratorStep: these models need no step events.
+    pub fn completed_integrator_step(&mut self) -> CallResult<StepOutcome> {
+        Ok((false, false))
+    }
+
+    /// fmi2NewDiscreteStates: the model handles the event at the current time and says
+    /// when the next time event is and whether the simulation must end.
+    pub fn new_discrete_states(&mut self, name: &str) -> CallResult<DiscreteUpdate> {
+        self.refresh()?;
+        let values = &self.now.values;
+        let model =
+            self.now.model.as_mut().ok_or_else(|| {
+                CallError::Error(format!("{name}: the model was not initialized"))
+            })?;
+        let update = model.update_discrete_states(values);
+        self.now.values_changed = true;
+        if let Some(why) = &update.terminate {
+            self.log_event(&format!("{name}: terminateSimulation: {why}"));
+        }
+        Ok(update)
+    }
+
+    /// fmi2SetTime (the API function `name`).
+    pub fn set_time(&mut self, name: &str, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return Err(CallError::Error(format!(
+                "{name}: time = {t} is not allowed: it must be finite"
+            )));
+        }
+        let model =
+            self.now.model.as_mut().ok_or_else(|| {
+                CallError::Error(format!("{name}: the model was not initialized"))
+            })?;
+        model.set_time(t);
+        self.now.time = t;
+        self.now.values_changed = true;
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates (the API function `name`): every value finite, or none is
+    /// taken.
+    pub fn set_continuous_states(&mut self, name: &str, x: &[f64]) -> CallResult {
+        let me = Self::exchange(name)?;
+        Self::check_count(name, x.len(), me.states.len(), "continuous states")?;
+        if let Some(k) = x.iter().position(|v| !v.is_finite()) {
+            let state = &M::INTERFACE.variables[me.states[k].state as usize];
+            return Err(CallError::Error(format!(
+                "{name}: x[{k}] ({}) = {} is not allowed: states must be finite",
+                state.name, x[k]
+            )));
+        }
+        let model =
+            self.now.model.as_mut().ok_or_else(|| {
+                CallError::Error(format!("{name}: the model was not initialized"))
+            })?;
+        model.set_continuous_states(x);
+        self.now.values_changed = true;
+        Ok(())
+    }
+
+    /// fmi2GetContinuousStates (the API function `name`) into `x`.
+    pub fn continuous_states(&mut self, name: &str, x: &mut [f64]) -> CallResult {
+        let me = Self::exchange(name)?;
+        Self::check_count(name, x.len(), me.states.len(), "continuous states")?;
+        self.refresh_unless_error()?;
+        self.model(name)?.continuous_states(x);
+        Ok(())
+    }
+
+    /// fmi2GetDerivatives (the API function `name`) into `dx`.
+    pub fn derivatives(&mut self, name: &str, dx: &mut [f64]) -> CallResult {
+        let me = Self::exchange(name)?;
+        Self::check_count(name, dx.len(), me.states.len(), "derivatives")?;
+        self.refresh_unless_error()?;
+        self.model(name)?.derivatives(&self.now.values, dx);
+        Ok(())
+    }
+
+    /// fmi2GetEventIndicators (the API function `name`) into `z`.
+    pub fn event_indicators(&mut self, name: &str, z: &mut [f64]) -> CallResult {
+        let me = Self::exchange(name)?;
+        Self::check_count(name, z.len(), me.event_indicators, "event indicators")?;
+        self.refresh_unless_error()?;
+        self.model(name)?.event_indicators(&self.now.values, z);
+        Ok(())
+    }
+
+    /// fmi2GetNominalsOfContinuousStates (the API function `name`): 1 for every state,
+    /// whose SI magnitudes are of order 1.
+    pub fn nominals(&mut self, name: &str, nominal: &mut [f64]) -> CallResult {
+        let me = Self::exchange(name)?;
+        Self::check_count(name, nominal.len(), me.states.len(), "nominals")?;
+        nominal.fill(1.0);
+        Ok(())
+    }
+
+    /// [`refresh`](Self::refresh), except in the error state, where values are only read.
+    fn refresh_unless_error(&mut self) -> CallResult {
+        if self.now.state == State::Error {
+            Ok(())
+        } else {
+            self.refresh()
+        }
+    }
+}
