@@ -1,6 +1,6 @@
-"""A small co-simulation toolkit on fmpy's FMU2Slave: one FMU instance with its log
-messages captured, values read and written by name. Used by the paper's master and by the
-tests."""
+"""A small co-simulation toolkit on fmpy's FMU2Slave (or FMU2Model, for Model Exchange):
+one FMU instance with its log messages captured, values read and written by name. Used by
+the paper's master and by the tests."""
 
 import atexit
 import pathlib
@@ -11,6 +11,7 @@ from ctypes import byref
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException, calloc, free
 from fmpy.fmi2 import (
+    FMU2Model,
     FMU2Slave,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
@@ -55,21 +56,23 @@ def _unpacked(path):
 
 
 class Slave:
-    """One instance of the co-simulation FMU at `path`.
+    """One instance of the co-simulation FMU at `path` (with `model_exchange`, of its Model
+    Exchange interface: `slave` is then fmpy's FMU2Model).
 
     `messages` collects (status, category, text, instance name) of every log call.
     """
 
-    def __init__(self, path, instance_name="instance"):
+    def __init__(self, path, instance_name="instance", model_exchange=False):
         self.path = pathlib.Path(path)
         self.description, self.directory = _unpacked(self.path)
         self.variables = {v.name: v for v in self.description.modelVariables}
         self.vr = {name: v.valueReference for name, v in self.variables.items()}
         self.messages = []
-        self.slave = FMU2Slave(
+        interface = (model_exchange and self.description.modelExchange) or self.description.coSimulation
+        self.slave = (FMU2Model if model_exchange else FMU2Slave)(
             guid=self.description.guid,
             unzipDirectory=self.directory,
-            modelIdentifier=self.description.coSimulation.modelIdentifier,
+            modelIdentifier=interface.modelIdentifier,
             instanceName=instance_name,
         )
         self.callbacks = fmi2CallbackFunctions()

@@ -3,7 +3,7 @@
 //! the model (FMI 2.0 chapter 3). The state machine, the value access, the FMU state and
 //! the one place that turns errors into statuses are the co-simulation instance's.
 
-use super::instance::{CallError, CallResult, Instance};
+use super::instance::{CallError, CallResult, Instance, InterfaceType};
 use super::interface::ModelExchange;
 use super::model::{DiscreteUpdate, Model};
 use super::state_machine::State;
@@ -12,8 +12,10 @@ use super::state_machine::State;
 pub type StepOutcome = (bool, bool);
 
 impl<M: Model> Instance<M> {
-    /// The Model Exchange interface, or the error of the API function `name`.
-    fn exchange(name: &str) -> CallResult<&'static ModelExchange> {
+    /// The Model Exchange interface of a Model Exchange instance, or the error of the API
+    /// function `name`.
+    fn exchange(&self, name: &str) -> CallResult<&'static ModelExchange> {
+        self.require(InterfaceType::ModelExchange, name)?;
         M::INTERFACE.model_exchange.as_ref().ok_or_else(|| {
             CallError::Error(format!(
                 "{name}: {} has no Model Exchange interface",
@@ -89,7 +91,7 @@ impl<M: Model> Instance<M> {
     /// fmi2SetContinuousStates (the API function `name`): every value finite, or none is
     /// taken.
     pub fn set_continuous_states(&mut self, name: &str, x: &[f64]) -> CallResult {
-        let me = Self::exchange(name)?;
+        let me = self.exchange(name)?;
         Self::check_count(name, x.len(), me.states.len(), "continuous states")?;
         if let Some(k) = x.iter().position(|v| !v.is_finite()) {
             let state = &M::INTERFACE.variables[me.states[k].state as usize];
@@ -109,7 +111,7 @@ impl<M: Model> Instance<M> {
 
     /// fmi2GetContinuousStates (the API function `name`) into `x`.
     pub fn continuous_states(&mut self, name: &str, x: &mut [f64]) -> CallResult {
-        let me = Self::exchange(name)?;
+        let me = self.exchange(name)?;
         Self::check_count(name, x.len(), me.states.len(), "continuous states")?;
         self.refresh_unless_error()?;
         self.model(name)?.continuous_states(x);
@@ -118,7 +120,7 @@ impl<M: Model> Instance<M> {
 
     /// fmi2GetDerivatives (the API function `name`) into `dx`.
     pub fn derivatives(&mut self, name: &str, dx: &mut [f64]) -> CallResult {
-        let me = Self::exchange(name)?;
+        let me = self.exchange(name)?;
         Self::check_count(name, dx.len(), me.states.len(), "derivatives")?;
         self.refresh_unless_error()?;
         self.model(name)?.derivatives(&self.now.values, dx);
@@ -127,7 +129,7 @@ impl<M: Model> Instance<M> {
 
     /// fmi2GetEventIndicators (the API function `name`) into `z`.
     pub fn event_indicators(&mut self, name: &str, z: &mut [f64]) -> CallResult {
-        let me = Self::exchange(name)?;
+        let me = self.exchange(name)?;
         Self::check_count(name, z.len(), me.event_indicators, "event indicators")?;
         self.refresh_unless_error()?;
         self.model(name)?.event_indicators(&self.now.values, z);
@@ -137,7 +139,7 @@ impl<M: Model> Instance<M> {
     /// fmi2GetNominalsOfContinuousStates (the API function `name`): 1 for every state,
     /// whose SI magnitudes are of order 1.
     pub fn nominals(&mut self, name: &str, nominal: &mut [f64]) -> CallResult {
-        let me = Self::exchange(name)?;
+        let me = self.exchange(name)?;
         Self::check_count(name, nominal.len(), me.states.len(), "nominals")?;
         nominal.fill(1.0);
         Ok(())

@@ -273,6 +273,21 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// Refuse the API function `name`, a function of the `wanted` interface, on an
+    /// instance of the other.
+    pub fn require(&self, wanted: InterfaceType, name: &str) -> CallResult {
+        if self.interface_type == wanted {
+            return Ok(());
+        }
+        let (function, instance) = match wanted {
+            InterfaceType::CoSimulation => ("co-simulation", "Model Exchange"),
+            InterfaceType::ModelExchange => ("Model Exchange", "co-simulation"),
+        };
+        Err(CallError::Error(format!(
+            "{name}: a {function} function, not allowed in an instance for {instance}"
+        )))
+    }
+
     /// The model, once built (from initialization mode on), or the error of the API
     /// function `name` that needs it.
     pub(super) fn model(&self, name: &str) -> CallResult<&M> {
@@ -420,11 +435,7 @@ impl<M: Model> Instance<M> {
         slopes: &[f64],
     ) -> CallResult {
         const NAME: &str = "fmi2SetRealInputDerivatives";
-        if self.interface_type == InterfaceType::ModelExchange {
-            return Err(CallError::Error(format!(
-                "{NAME}: a co-simulation function; in Model Exchange the importer sets the inputs at every instant"
-            )));
-        }
+        self.require(InterfaceType::CoSimulation, NAME)?;
         if !M::INTERFACE.can_interpolate_inputs {
             return Err(CallError::Error(format!(
                 "{NAME}: this FMU does not interpolate inputs (canInterpolateInputs=\"false\")"
@@ -466,6 +477,7 @@ impl<M: Model> Instance<M> {
         orders: &[i32],
         out: &mut [f64],
     ) -> CallResult {
+        self.require(InterfaceType::CoSimulation, name)?;
         let max = M::INTERFACE.max_output_derivative_order;
         if max == 0 {
             return Err(CallError::Error(format!(

@@ -503,6 +503,7 @@ pub unsafe fn get_status<M: Model, T>(
     answer: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
 ) -> fmi2Status {
     let (status, _) = c_api::call::<M, ()>(c, Function::GetStatus.allowed(), name, |i| {
+        i.require(InterfaceType::CoSimulation, name)?;
         let slot = out(value, name, "value")?;
         match answer(i, kind) {
             Some(v) => {

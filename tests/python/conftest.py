@@ -20,10 +20,11 @@ def fmu_path(name: str) -> pathlib.Path:
 
 
 class Master(Slave):
-    """A Slave of the built FMU called `name`."""
+    """A Slave of the built FMU called `name` (of its Model Exchange interface with
+    `model_exchange`)."""
 
-    def __init__(self, name: str, instance_name: str = "instance"):
-        super().__init__(fmu_path(name), instance_name)
+    def __init__(self, name: str, instance_name: str = "instance", model_exchange: bool = False):
+        super().__init__(fmu_path(name), instance_name, model_exchange)
 
 
 @pytest.fixture
