@@ -413,3 +413,19 @@ def test_model_exchange_functions_are_refused_in_a_co_simulation_instance(master
     assert f(m.slave.component, (c_double * n)(), n) == ERROR
     reasons = ("a Model Exchange function, not allowed in an instance for co-simulation", "illegal call sequence")
     assert any(label in t and any(r in t for r in reasons) for _, _, t, _ in m.errors()), m.messages
+
+
+def test_the_co_simulation_checks_hold_for_model_exchange(model):
+    # A bad parameter is refused where it is set, naming it, the value and the range; a
+    # wrong GUID gives no instance.
+    m = model("OverheadCrane")
+    m.instantiate()
+    with pytest.raises(FMICallException):
+        m.set("m", -1.0)
+    assert any("m = -1 is not allowed" in t for _, _, t, _ in m.errors()), m.messages
+    other = model("OverheadCrane")
+    other.slave.guid = "{00000000-0000-0000-0000-000000000000}"
+    with pytest.raises(Exception):
+        other.instantiate()
+    assert any("does not match OverheadCrane's GUID" in t for _, _, t, _ in other.messages), other.messages
+    other.slave.component = None
