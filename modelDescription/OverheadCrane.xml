@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{b6b5b083-2b66-0e20-baf2-6edd3d81e826}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{3c1a99eb-582f-9741-d817-4eb5b3ec323f}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="OverheadCrane" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -258,6 +258,12 @@
     <ScalarVariable name="der(omega_phi_y)" valueReference="62" description="Angular acceleration of phi_y, the derivative of omega_phi_y" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="56"/>
     </ScalarVariable>
+    <ScalarVariable name="margin_l_min" valueReference="63" description="l_rope - l_min: how far the rope may still be hauled in; the event indicator of l_min (Model Exchange)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="margin_l_max" valueReference="64" description="l_max - l_rope: how far the rope may still be paid out; the event indicator of l_max (Model Exchange)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -291,6 +297,8 @@
       <Unknown index="61" dependencies="40 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
       <Unknown index="62" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
       <Unknown index="63" dependencies="20 21 22 23 24 25 40 54 26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="64" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
+      <Unknown index="65" dependencies="26 27 30 31 28 29 32 33 43 50 51 55 56"/>
     </Outputs>
     <Derivatives>
       <Unknown index="28"/>
@@ -338,6 +346,8 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

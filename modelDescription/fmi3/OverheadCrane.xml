@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{35a8e33e-33f6-8d97-c833-b0aa7ae38cd0}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{2224a97c-81b2-f507-dc08-b46234001952}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+  <ModelExchange modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -77,7 +78,7 @@
   </LogCategories>
   <DefaultExperiment startTime="0" stopTime="60" stepSize="0.01"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="63" description="Simulation time" causality="independent" variability="continuous"/>
+    <Float64 name="time" valueReference="65" description="Simulation time" causality="independent" variability="continuous"/>
     <Enumeration name="mode" valueReference="0" description="Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)" causality="parameter" variability="fixed" initial="exact" declaredType="DriveMode" start="1"/>
     <Float64 name="M_x" valueReference="1" description="Mass moving along x (girder), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="10000"/>
     <Float64 name="M_y" valueReference="2" description="Mass moving along y (trolley), payload excluded (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="2000"/>
@@ -105,12 +106,12 @@
     <Float64 name="a_y" valueReference="24" description="Trolley acceleration (kinematic mode)" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
     <Float64 name="x" valueReference="25" description="Girder position" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="y" valueReference="26" description="Trolley position" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
-    <Float64 name="v_x" valueReference="27" description="Girder velocity" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="v_y" valueReference="28" description="Trolley velocity" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
+    <Float64 name="v_x" valueReference="27" description="Girder velocity" causality="output" variability="continuous" initial="calculated" declaredType="m/s" derivative="25"/>
+    <Float64 name="v_y" valueReference="28" description="Trolley velocity" causality="output" variability="continuous" initial="calculated" declaredType="m/s" derivative="26"/>
     <Float64 name="theta_x" valueReference="29" description="Rope angle in the x-z plane" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
     <Float64 name="theta_y" valueReference="30" description="Rope angle out of the x-z plane" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>
-    <Float64 name="omega_x" valueReference="31" description="Rate of the rope angle theta_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
-    <Float64 name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
+    <Float64 name="omega_x" valueReference="31" description="Rate of the rope angle theta_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)" derivative="29"/>
+    <Float64 name="omega_y" valueReference="32" description="Rate of the rope angle theta_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)" derivative="30"/>
     <Float64 name="x_p" valueReference="33" description="Payload position, x: x + l_rope sin(theta_x) cos(theta_y) (+ l_rigging sin(phi_x) cos(phi_y) with rigging)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="y_p" valueReference="34" description="Payload position, y: y + l_rope sin(theta_y) (+ l_rigging sin(phi_y) with rigging)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
     <Float64 name="z_p" valueReference="35" description="Payload position, z: -l_rope cos(theta_x) cos(theta_y) (- l_rigging cos(phi_x) cos(phi_y) with rigging), below the suspension point" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
@@ -132,47 +133,64 @@
     <Float64 name="f_mode1" valueReference="51" description="Lower small-swing mode frequency at the current rope length, the carts held (f_pendulum without rigging), for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
     <Float64 name="f_mode2" valueReference="52" description="Higher small-swing mode frequency at the current rope length, the carts held (0 without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
     <Float64 name="l_ddot" valueReference="53" description="Rope acceleration, the derivative of l_dot (e.g. MotionProfile&apos;s l_ddot_ref). Model Exchange needs it, as the FMU cannot see l_dot&apos;s derivative there; in co-simulation it extrapolates l_dot over a step where the master gives l_dot no input derivative" causality="input" variability="continuous" declaredType="m/s2" start="0"/>
-    <Float64 name="omega_phi_x" valueReference="54" description="Rate of the rigging angle phi_x (omega_x without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
-    <Float64 name="omega_phi_y" valueReference="55" description="Rate of the rigging angle phi_y (omega_y without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)"/>
-    <Float64 name="der(v_x)" valueReference="56" description="Girder acceleration, the derivative of v_x" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
-    <Float64 name="der(v_y)" valueReference="57" description="Trolley acceleration, the derivative of v_y" causality="output" variability="continuous" initial="calculated" declaredType="m/s2"/>
-    <Float64 name="der(omega_x)" valueReference="58" description="Angular acceleration of theta_x, the derivative of omega_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
-    <Float64 name="der(omega_y)" valueReference="59" description="Angular acceleration of theta_y, the derivative of omega_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
-    <Float64 name="der(l_rope)" valueReference="60" description="Rate of the rope length, the derivative of l_rope: l_dot" causality="output" variability="continuous" initial="calculated" declaredType="m/s"/>
-    <Float64 name="der(omega_phi_x)" valueReference="61" description="Angular acceleration of phi_x, the derivative of omega_phi_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
-    <Float64 name="der(omega_phi_y)" valueReference="62" description="Angular acceleration of phi_y, the derivative of omega_phi_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2"/>
+    <Float64 name="omega_phi_x" valueReference="54" description="Rate of the rigging angle phi_x (omega_x without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)" derivative="49"/>
+    <Float64 name="omega_phi_y" valueReference="55" description="Rate of the rigging angle phi_y (omega_y without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad/s (deg/s)" derivative="50"/>
+    <Float64 name="der(v_x)" valueReference="56" description="Girder acceleration, the derivative of v_x" causality="output" variability="continuous" initial="calculated" declaredType="m/s2" derivative="27"/>
+    <Float64 name="der(v_y)" valueReference="57" description="Trolley acceleration, the derivative of v_y" causality="output" variability="continuous" initial="calculated" declaredType="m/s2" derivative="28"/>
+    <Float64 name="der(omega_x)" valueReference="58" description="Angular acceleration of theta_x, the derivative of omega_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="31"/>
+    <Float64 name="der(omega_y)" valueReference="59" description="Angular acceleration of theta_y, the derivative of omega_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="32"/>
+    <Float64 name="der(l_rope)" valueReference="60" description="Rate of the rope length, the derivative of l_rope: l_dot" causality="output" variability="continuous" initial="calculated" declaredType="m/s" derivative="42"/>
+    <Float64 name="der(omega_phi_x)" valueReference="61" description="Angular acceleration of phi_x, the derivative of omega_phi_x" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="54"/>
+    <Float64 name="der(omega_phi_y)" valueReference="62" description="Angular acceleration of phi_y, the derivative of omega_phi_y" causality="output" variability="continuous" initial="calculated" declaredType="rad/s2" derivative="55"/>
+    <Float64 name="margin_l_min" valueReference="63" description="l_rope - l_min: how far the rope may still be hauled in; the event indicator of l_min (Model Exchange)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
+    <Float64 name="margin_l_max" valueReference="64" description="l_max - l_rope: how far the rope may still be paid out; the event indicator of l_max (Model Exchange)" causality="output" variability="continuous" initial="calculated" declaredType="m"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="25" dependencies=""/>
-    <Output valueReference="26" dependencies=""/>
-    <Output valueReference="27" dependencies=""/>
-    <Output valueReference="28" dependencies=""/>
-    <Output valueReference="29" dependencies=""/>
-    <Output valueReference="30" dependencies=""/>
-    <Output valueReference="31" dependencies=""/>
-    <Output valueReference="32" dependencies=""/>
-    <Output valueReference="33" dependencies=""/>
-    <Output valueReference="34" dependencies=""/>
-    <Output valueReference="35" dependencies=""/>
-    <Output valueReference="36" dependencies="19 21 23 24 39 53"/>
-    <Output valueReference="37" dependencies="20 22 23 24 39 53"/>
-    <Output valueReference="38" dependencies="39"/>
-    <Output valueReference="42" dependencies=""/>
-    <Output valueReference="43" dependencies=""/>
-    <Output valueReference="44" dependencies="19 20 21 22 23 24 39 53"/>
-    <Output valueReference="49" dependencies=""/>
-    <Output valueReference="50" dependencies=""/>
-    <Output valueReference="51" dependencies=""/>
-    <Output valueReference="52" dependencies=""/>
-    <Output valueReference="54" dependencies=""/>
-    <Output valueReference="55" dependencies=""/>
-    <Output valueReference="56" dependencies="19 20 21 22 23 24 39 53"/>
-    <Output valueReference="57" dependencies="19 20 21 22 23 24 39 53"/>
-    <Output valueReference="58" dependencies="19 20 21 22 23 24 39 53"/>
-    <Output valueReference="59" dependencies="19 20 21 22 23 24 39 53"/>
-    <Output valueReference="60" dependencies="39"/>
-    <Output valueReference="61" dependencies="19 20 21 22 23 24 39 53"/>
-    <Output valueReference="62" dependencies="19 20 21 22 23 24 39 53"/>
+    <Output valueReference="25" dependencies="25"/>
+    <Output valueReference="26" dependencies="26"/>
+    <Output valueReference="27" dependencies="27"/>
+    <Output valueReference="28" dependencies="28"/>
+    <Output valueReference="29" dependencies="29"/>
+    <Output valueReference="30" dependencies="30"/>
+    <Output valueReference="31" dependencies="31"/>
+    <Output valueReference="32" dependencies="32"/>
+    <Output valueReference="33" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="34" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="35" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="36" dependencies="19 21 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="37" dependencies="20 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="38" dependencies="39 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="42" dependencies="42"/>
+    <Output valueReference="43" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="44" dependencies="19 20 21 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="49" dependencies="49"/>
+    <Output valueReference="50" dependencies="50"/>
+    <Output valueReference="51" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="52" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="54" dependencies="54"/>
+    <Output valueReference="55" dependencies="55"/>
+    <Output valueReference="56" dependencies="19 20 21 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="57" dependencies="19 20 21 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="58" dependencies="19 20 21 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="59" dependencies="19 20 21 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="60" dependencies="39 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="61" dependencies="19 20 21 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="62" dependencies="19 20 21 22 23 24 39 53 25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="63" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <Output valueReference="64" dependencies="25 26 29 30 27 28 31 32 42 49 50 54 55"/>
+    <ContinuousStateDerivative valueReference="27"/>
+    <ContinuousStateDerivative valueReference="28"/>
+    <ContinuousStateDerivative valueReference="31"/>
+    <ContinuousStateDerivative valueReference="32"/>
+    <ContinuousStateDerivative valueReference="56"/>
+    <ContinuousStateDerivative valueReference="57"/>
+    <ContinuousStateDerivative valueReference="58"/>
+    <ContinuousStateDerivative valueReference="59"/>
+    <ContinuousStateDerivative valueReference="60"/>
+    <ContinuousStateDerivative valueReference="54"/>
+    <ContinuousStateDerivative valueReference="55"/>
+    <ContinuousStateDerivative valueReference="61"/>
+    <ContinuousStateDerivative valueReference="62"/>
     <InitialUnknown valueReference="25"/>
     <InitialUnknown valueReference="26"/>
     <InitialUnknown valueReference="27"/>
@@ -203,5 +221,9 @@
     <InitialUnknown valueReference="60"/>
     <InitialUnknown valueReference="61"/>
     <InitialUnknown valueReference="62"/>
+    <InitialUnknown valueReference="63"/>
+    <InitialUnknown valueReference="64"/>
+    <EventIndicator valueReference="63"/>
+    <EventIndicator valueReference="64"/>
   </ModelStructure>
 </fmiModelDescription>

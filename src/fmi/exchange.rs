@@ -37,6 +37,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// The number of continuous states (fmi3GetNumberOfContinuousStates).
+    pub fn number_of_continuous_states(&self, name: &str) -> CallResult<usize> {
+        Ok(self.exchange(name)?.states.len())
+    }
+
+    /// The number of event indicators (fmi3GetNumberOfEventIndicators).
+    pub fn number_of_event_indicators(&self, name: &str) -> CallResult<usize> {
+        Ok(self.exchange(name)?.event_indicators.len())
+    }
+
     /// fmi2EnterEventMode.
     pub fn enter_event_mode(&mut self) -> CallResult {
         self.now.state = State::EventMode;
@@ -130,9 +140,11 @@ impl<M: Model> Instance<M> {
     /// fmi2GetEventIndicators (the API function `name`) into `z`.
     pub fn event_indicators(&mut self, name: &str, z: &mut [f64]) -> CallResult {
         let me = self.exchange(name)?;
-        Self::check_count(name, z.len(), me.event_indicators, "event indicators")?;
+        Self::check_count(name, z.len(), me.event_indicators.len(), "event indicators")?;
         self.refresh_unless_error()?;
-        self.model(name)?.event_indicators(&self.now.values, z);
+        for (slot, &vr) in z.iter_mut().zip(me.event_indicators) {
+            *slot = self.now.values.real(vr);
+        }
         Ok(())
     }
 

@@ -473,8 +473,9 @@ pub struct Interface {
 pub struct ModelExchange {
     /// The continuous states in the order of fmi2GetContinuousStates.
     pub states: &'static [ContinuousState],
-    /// How many event indicators fmi2GetEventIndicators gives.
-    pub event_indicators: usize,
+    /// The Real outputs that are the event indicators, whose sign changes are state
+    /// events (fmi2GetEventIndicators gives their values in this order).
+    pub event_indicators: &'static [ValueReference],
 }
 
 /// One continuous state: a Real variable and the Real output that is its time derivative
@@ -631,18 +632,21 @@ impl Interface {
             }
         }
         if let Some(me) = &self.model_exchange {
+            let real_unknown = |vr: ValueReference| {
+                self.variable(vr).is_some_and(|v| {
+                    v.kind.base_type() == BaseType::Real && v.causality == Causality::Output
+                })
+            };
             for s in me.states {
-                let real_unknown = |vr: ValueReference| {
-                    self.variable(vr).is_some_and(|v| {
-                        v.kind.base_type() == BaseType::Real && v.causality == Causality::Output
-                    })
-                };
                 if !real_unknown(s.state) || !real_unknown(s.derivative) {
                     return fail(format!(
                         "continuous state {} or its derivative {} is not a Real output",
                         s.state, s.derivative
                     ));
                 }
+            }
+            if let Some(&z) = me.event_indicators.iter().find(|&&z| !real_unknown(z)) {
+                return fail(format!("event indicator {z} is not a Real output"));
             }
         }
         Ok(())

@@ -113,9 +113,6 @@ pub trait Model: Clone + Sized + 'static {
     /// Model Exchange: the states' time derivatives at the current time, states and inputs.
     fn derivatives(&self, _values: &Values, _dx: &mut [f64]) {}
 
-    /// Model Exchange: the event indicators, whose sign changes are state events.
-    fn event_indicators(&self, _values: &Values, _z: &mut [f64]) {}
-
     /// Model Exchange: handle an event at the current time (fmi2NewDiscreteStates).
     fn update_discrete_states(&mut self, _values: &Values) -> DiscreteUpdate {
         DiscreteUpdate::default()

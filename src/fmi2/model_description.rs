@@ -54,7 +54,9 @@ fn write_description(interface: &Interface, guid: &str) -> String {
         attr("variableNamingConvention", "flat"),
         attr(
             "numberOfEventIndicators",
-            interface.model_exchange.map_or(0, |me| me.event_indicators),
+            interface
+                .model_exchange
+                .map_or(0, |me| me.event_indicators.len()),
         ),
     ];
     document("fmiModelDescription", &root, |w| {
@@ -327,7 +329,7 @@ fn index(interface: &Interface, name: &str) -> usize {
 
 /// The continuous states an output depends on, for Model Exchange: a state output on
 /// itself, any other output on every state (a safe over-approximation).
-fn state_dependencies<'a>(
+pub(crate) fn state_dependencies<'a>(
     interface: &'a Interface,
     v: &'a Variable,
 ) -> impl Iterator<Item = ValueReference> + 'a {

@@ -1,8 +1,8 @@
 //! [`export_fmu3!`](crate::export_fmu3): the `extern "C"` fmi3* symbols of one FMU, every
-//! function of fmi3Functions.h. Those the model description declares absent (event mode,
-//! clocks, derivatives, configuration mode, model exchange, scheduled execution) answer
-//! fmi3Error with a message saying so, so that an importer that binds every function
-//! finds them all.
+//! function of fmi3Functions.h. Those the model description declares absent (event mode
+//! in co-simulation, clocks, derivatives, configuration mode, scheduled execution; Model
+//! Exchange for InputShaper) answer fmi3Error with a message saying so, so that an
+//! importer that binds every function finds them all.
 
 /// A function the FMU does not provide: fmi3Error and a message with `why`.
 #[doc(hidden)]
@@ -38,7 +38,7 @@ macro_rules! __fmi3_no_variables {
     };
 }
 
-/// Export the FMI 3.0 co-simulation functions for the model type `$model` (a
+/// Export the FMI 3.0 functions (co-simulation and Model Exchange) for the model type `$model` (a
 /// [`Model`](crate::fmi::Model)). Invoke it once, in the FMU's FMI 3.0 cdylib crate.
 #[macro_export]
 macro_rules! export_fmu3 {
@@ -73,8 +73,8 @@ macro_rules! export_fmu3 {
 
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-                _instance_name: fmi3String,
-                _instantiation_token: fmi3String,
+                instance_name: fmi3String,
+                instantiation_token: fmi3String,
                 _resource_path: fmi3String,
                 _visible: fmi3Boolean,
                 logging_on: fmi3Boolean,
@@ -83,8 +83,9 @@ macro_rules! export_fmu3 {
             ) -> fmi3Instance {
                 // SAFETY: see the module comment.
                 unsafe {
-                    ffi::instantiate_other::<M>(
-                        "fmi3InstantiateModelExchange",
+                    ffi::instantiate_model_exchange::<M>(
+                        instance_name,
+                        instantiation_token,
                         logging_on,
                         environment,
                         log_message,
@@ -135,12 +136,7 @@ macro_rules! export_fmu3 {
             ) -> fmi3Instance {
                 // SAFETY: see the module comment.
                 unsafe {
-                    ffi::instantiate_other::<M>(
-                        "fmi3InstantiateScheduledExecution",
-                        logging_on,
-                        environment,
-                        log_message,
-                    )
+                    ffi::instantiate_scheduled_execution::<M>(logging_on, environment, log_message)
                 }
             }
 
@@ -433,19 +429,38 @@ macro_rules! export_fmu3 {
                 }
             }
 
-            $crate::__fmi3_not_provided!(fmi3EnterEventMode() "no event mode (hasEventMode=\"false\")");
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::enter_event_mode::<M>(instance) }
+            }
             $crate::__fmi3_not_provided!(fmi3EnterStepMode() "no event mode, so step mode follows fmi3ExitInitializationMode directly (hasEventMode=\"false\")");
             $crate::__fmi3_not_provided!(fmi3EnterConfigurationMode() "no structural parameters");
             $crate::__fmi3_not_provided!(fmi3ExitConfigurationMode() "no structural parameters");
             $crate::__fmi3_not_provided!(fmi3EvaluateDiscreteStates() "no event mode (hasEventMode=\"false\")");
-            $crate::__fmi3_not_provided!(fmi3UpdateDiscreteStates(
-                _discrete_states_need_update: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean,
-                _nominals_changed: *mut fmi3Boolean,
-                _values_changed: *mut fmi3Boolean,
-                _next_event_time_defined: *mut fmi3Boolean,
-                _next_event_time: *mut fmi3Float64
-            ) "no event mode (hasEventMode=\"false\")");
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+                instance: fmi3Instance,
+                need_update: *mut fmi3Boolean,
+                terminate_simulation: *mut fmi3Boolean,
+                nominals_changed: *mut fmi3Boolean,
+                values_changed: *mut fmi3Boolean,
+                next_event_time_defined: *mut fmi3Boolean,
+                next_event_time: *mut fmi3Float64,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::update_discrete_states::<M>(
+                        instance,
+                        need_update,
+                        terminate_simulation,
+                        nominals_changed,
+                        values_changed,
+                        next_event_time_defined,
+                        next_event_time,
+                    )
+                }
+            }
             $crate::__fmi3_not_provided!(fmi3GetNumberOfVariableDependencies(
                 _vr: fmi3ValueReference,
                 _n: *mut usize
@@ -536,35 +551,149 @@ macro_rules! export_fmu3 {
                 _counters: *const fmi3UInt64,
                 _resolutions: *const fmi3UInt64
             ) "no clocks");
-            $crate::__fmi3_not_provided!(fmi3EnterContinuousTimeMode() "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3CompletedIntegratorStep(
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::enter_continuous_time_mode::<M>(instance) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+                instance: fmi3Instance,
                 _no_set_fmu_state_prior: fmi3Boolean,
-                _enter_event_mode: *mut fmi3Boolean,
-                _terminate_simulation: *mut fmi3Boolean
-            ) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3SetTime(_time: fmi3Float64) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3SetContinuousStates(
-                _states: *const fmi3Float64,
-                _n: usize
-            ) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3GetContinuousStateDerivatives(
-                _derivatives: *mut fmi3Float64,
-                _n: usize
-            ) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3GetEventIndicators(
-                _indicators: *mut fmi3Float64,
-                _n: usize
-            ) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3GetContinuousStates(
-                _states: *mut fmi3Float64,
-                _n: usize
-            ) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3GetNominalsOfContinuousStates(
-                _nominals: *mut fmi3Float64,
-                _n: usize
-            ) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3GetNumberOfEventIndicators(_n: *mut usize) "a co-simulation FMU has no model-exchange functions");
-            $crate::__fmi3_not_provided!(fmi3GetNumberOfContinuousStates(_n: *mut usize) "a co-simulation FMU has no model-exchange functions");
+                enter_event_mode: *mut fmi3Boolean,
+                terminate_simulation: *mut fmi3Boolean,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::completed_integrator_step::<M>(instance, enter_event_mode, terminate_simulation)
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::set_time::<M>(instance, time) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3SetContinuousStates(
+                instance: fmi3Instance,
+                states: *const fmi3Float64,
+                n: usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe { ffi::set_continuous_states::<M>(instance, states, n) }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(
+                instance: fmi3Instance,
+                derivatives: *mut fmi3Float64,
+                n: usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::read_continuous::<M>(
+                        instance,
+                        "fmi3GetContinuousStateDerivatives",
+                        "derivatives[]",
+                        derivatives,
+                        n,
+                        $crate::fmi::Instance::<M>::derivatives,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetEventIndicators(
+                instance: fmi3Instance,
+                indicators: *mut fmi3Float64,
+                n: usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::read_continuous::<M>(
+                        instance,
+                        "fmi3GetEventIndicators",
+                        "eventIndicators[]",
+                        indicators,
+                        n,
+                        $crate::fmi::Instance::<M>::event_indicators,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetContinuousStates(
+                instance: fmi3Instance,
+                states: *mut fmi3Float64,
+                n: usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::read_continuous::<M>(
+                        instance,
+                        "fmi3GetContinuousStates",
+                        "continuousStates[]",
+                        states,
+                        n,
+                        $crate::fmi::Instance::<M>::continuous_states,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
+                instance: fmi3Instance,
+                nominals: *mut fmi3Float64,
+                n: usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::read_continuous::<M>(
+                        instance,
+                        "fmi3GetNominalsOfContinuousStates",
+                        "nominals[]",
+                        nominals,
+                        n,
+                        $crate::fmi::Instance::<M>::nominals,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(
+                instance: fmi3Instance,
+                n: *mut usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::get_number_of::<M>(
+                        instance,
+                        "fmi3GetNumberOfEventIndicators",
+                        n,
+                        $crate::fmi::Instance::<M>::number_of_event_indicators,
+                    )
+                }
+            }
+
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(
+                instance: fmi3Instance,
+                n: *mut usize,
+            ) -> fmi3Status {
+                // SAFETY: see the module comment.
+                unsafe {
+                    ffi::get_number_of::<M>(
+                        instance,
+                        "fmi3GetNumberOfContinuousStates",
+                        n,
+                        $crate::fmi::Instance::<M>::number_of_continuous_states,
+                    )
+                }
+            }
+
             $crate::__fmi3_not_provided!(fmi3ActivateModelPartition(
                 _clock: fmi3ValueReference,
                 _activation_time: fmi3Float64

@@ -78,32 +78,91 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
 ) -> fmi3Instance {
+    const NAME: &str = "fmi3InstantiateCoSimulation";
+    let refusal = event_mode_used.then(|| {
+        format!(
+            "{NAME}: eventModeUsed = true is not supported: {} has no event mode (hasEventMode=\"false\")",
+            M::INTERFACE.model_identifier
+        )
+    });
+    let arguments = (instance_name, instantiation_token, logging_on);
+    let callback = (environment, log_message);
+    instantiate::<M>(
+        NAME,
+        InterfaceType::CoSimulation,
+        arguments,
+        callback,
+        refusal,
+    )
+}
+
+/// fmi3InstantiateModelExchange: as fmi3InstantiateCoSimulation, for an FMU with a Model
+/// Exchange interface; NULL with a message for one without.
+///
+/// # Safety
+/// Pointer arguments must be null or valid as the FMI 3.0 standard describes them.
+pub unsafe fn instantiate_model_exchange<M: Model>(
+    instance_name: fmi3String,
+    instantiation_token: fmi3String,
+    logging_on: fmi3Boolean,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    const NAME: &str = "fmi3InstantiateModelExchange";
+    let refusal = M::INTERFACE.model_exchange.is_none().then(|| {
+        format!(
+            "{NAME}: {} is a co-simulation FMU only; instantiate it with fmi3InstantiateCoSimulation",
+            M::INTERFACE.model_identifier
+        )
+    });
+    let arguments = (instance_name, instantiation_token, logging_on);
+    let callback = (environment, log_message);
+    instantiate::<M>(
+        NAME,
+        InterfaceType::ModelExchange,
+        arguments,
+        callback,
+        refusal,
+    )
+}
+
+/// The instance of `interface_type` that the API function `name` creates from its
+/// `(instanceName, instantiationToken, loggingOn)` and its logger `(environment,
+/// logMessage)`, or NULL with the message of the first wrong argument (the name, the
+/// token, then the function's own `refusal`).
+///
+/// # Safety
+/// As for [`instantiate_co_simulation`].
+unsafe fn instantiate<M: Model>(
+    name: &str,
+    interface_type: InterfaceType,
+    (instance_name, instantiation_token, logging_on): (fmi3String, fmi3String, fmi3Boolean),
+    (environment, log_message): (fmi3InstanceEnvironment, fmi3LogMessageCallback),
+    refusal: Option<String>,
+) -> fmi3Instance {
     let sink = Fmi3Logger {
         callback: log_message,
         environment,
     };
     let logger = Logger::new(Box::new(sink), logging_on, Defaults::AsLoggingOn);
-    let name = c_api::string(instance_name)
+    let instance = c_api::string(instance_name)
         .unwrap_or_default()
         .into_owned();
     let model_identifier = M::INTERFACE.model_identifier;
-    const NAME: &str = "fmi3InstantiateCoSimulation";
     let result = catch_unwind(AssertUnwindSafe(|| {
         let expected = M::INTERFACE.tokens.get(FmiVersion::Fmi3, || {
             super::instantiation_token(M::INTERFACE)
         });
         let given = c_api::string(instantiation_token);
-        if name.is_empty() {
-            Err(format!("{NAME}: instanceName must be a non-empty string"))
+        if instance.is_empty() {
+            Err(format!("{name}: instanceName must be a non-empty string"))
         } else if given.as_deref() != Some(expected) {
             Err(format!(
-                "{NAME}: instantiationToken = {} does not match {model_identifier}'s {expected}: the modelDescription.xml belongs to another FMU or version",
+                "{name}: instantiationToken = {} does not match {model_identifier}'s {expected}: the modelDescription.xml belongs to another FMU or version",
                 given.as_deref().unwrap_or("NULL")
             ))
-        } else if event_mode_used {
-            Err(format!(
-                "{NAME}: eventModeUsed = true is not supported: {model_identifier} has no event mode (hasEventMode=\"false\")"
-            ))
+        } else if let Some(message) = refusal {
+            Err(message)
         } else {
             Ok(expected.to_string())
         }
@@ -113,7 +172,7 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
             logger,
             logging_on,
             token,
-            InterfaceType::CoSimulation,
+            interface_type,
         )),
         Ok(Err(message)) => {
             logger.log(logging::ERROR, &message);
@@ -123,13 +182,12 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     }
 }
 
-/// fmi3InstantiateModelExchange and fmi3InstantiateScheduledExecution: NULL, with a
-/// message; these FMUs are co-simulation only.
+/// fmi3InstantiateScheduledExecution: NULL, with a message; these FMUs have no scheduled
+/// execution.
 ///
 /// # Safety
 /// Pointer arguments must be null or valid as the FMI 3.0 standard describes them.
-pub unsafe fn instantiate_other<M: Model>(
-    name: &str,
+pub unsafe fn instantiate_scheduled_execution<M: Model>(
     logging_on: fmi3Boolean,
     environment: fmi3InstanceEnvironment,
     log_message: fmi3LogMessageCallback,
@@ -139,7 +197,7 @@ pub unsafe fn instantiate_other<M: Model>(
         environment,
     };
     let message = format!(
-        "{name}: {} is a co-simulation FMU; instantiate it with fmi3InstantiateCoSimulation",
+        "fmi3InstantiateScheduledExecution: {} has no scheduled execution; instantiate it with fmi3InstantiateCoSimulation",
         M::INTERFACE.model_identifier
     );
     // A panic here could only come from formatting; nothing may cross the C ABI.
@@ -194,7 +252,8 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     })
 }
 
-/// fmi3ExitInitializationMode: straight to step mode (no event mode).
+/// fmi3ExitInitializationMode: co-simulation goes straight to step mode (no event mode),
+/// Model Exchange to event mode.
 ///
 /// # Safety
 /// As for [`c_api::call`].
@@ -644,4 +703,137 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
     const NAME: &str = "fmi3DeserializeFMUState";
     c_api::deserialize_fmu_state::<M>(c, Function::FmuState.allowed(), NAME, bytes, size, state)
         .into()
+}
+
+/// fmi3EnterEventMode (Model Exchange).
+///
+/// # Safety
+/// As for [`c_api::call`].
+pub unsafe fn enter_event_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    status::<M>(c, Function::EnterEventMode, "fmi3EnterEventMode", |i| {
+        i.enter_event_mode()
+    })
+}
+
+/// fmi3UpdateDiscreteStates: the event iteration ends in one call, with the next time
+/// event and any request to terminate.
+///
+/// # Safety
+/// Every pointer must be null or valid for writes.
+pub unsafe fn update_discrete_states<M: Model>(
+    c: fmi3Instance,
+    need_update: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+    nominals_changed: *mut fmi3Boolean,
+    values_changed: *mut fmi3Boolean,
+    next_event_time_defined: *mut fmi3Boolean,
+    next_event_time: *mut fmi3Float64,
+) -> fmi3Status {
+    const NAME: &str = "fmi3UpdateDiscreteStates";
+    status::<M>(c, Function::UpdateDiscreteStates, NAME, |i| {
+        let need_update = out(need_update, NAME, "discreteStatesNeedUpdate")?;
+        let terminate = out(terminate_simulation, NAME, "terminateSimulation")?;
+        let nominals = out(nominals_changed, NAME, "nominalsOfContinuousStatesChanged")?;
+        let values = out(values_changed, NAME, "valuesOfContinuousStatesChanged")?;
+        let defined = out(next_event_time_defined, NAME, "nextEventTimeDefined")?;
+        let next = out(next_event_time, NAME, "nextEventTime")?;
+        let update = i.new_discrete_states(NAME)?;
+        *need_update = false;
+        *terminate = update.terminate.is_some();
+        *nominals = false;
+        *values = false;
+        *defined = update.next_event_time.is_some();
+        *next = update.next_event_time.unwrap_or(0.0);
+        Ok(())
+    })
+}
+
+/// fmi3EnterContinuousTimeMode.
+///
+/// # Safety
+/// As for [`c_api::call`].
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    const NAME: &str = "fmi3EnterContinuousTimeMode";
+    status::<M>(c, Function::UpdateDiscreteStates, NAME, |i| {
+        i.enter_continuous_time_mode()
+    })
+}
+
+/// fmi3CompletedIntegratorStep: never an event, never a request to terminate.
+///
+/// # Safety
+/// `enter_event_mode` and `terminate_simulation` must be null or valid for writes.
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi3Instance,
+    enter_event_mode: *mut fmi3Boolean,
+    terminate_simulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    const NAME: &str = "fmi3CompletedIntegratorStep";
+    status::<M>(c, Function::ContinuousTimeStep, NAME, |i| {
+        let enter = out(enter_event_mode, NAME, "enterEventMode")?;
+        let terminate = out(terminate_simulation, NAME, "terminateSimulation")?;
+        (*enter, *terminate) = i.completed_integrator_step()?;
+        Ok(())
+    })
+}
+
+/// fmi3SetTime.
+///
+/// # Safety
+/// As for [`c_api::call`].
+pub unsafe fn set_time<M: Model>(c: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    const NAME: &str = "fmi3SetTime";
+    status::<M>(c, Function::SetTime, NAME, |i| i.set_time(NAME, time))
+}
+
+/// fmi3SetContinuousStates.
+///
+/// # Safety
+/// `x` must point to `n` elements when `n > 0`.
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi3Instance,
+    x: *const fmi3Float64,
+    n: usize,
+) -> fmi3Status {
+    const NAME: &str = "fmi3SetContinuousStates";
+    status::<M>(c, Function::ContinuousTimeStep, NAME, |i| {
+        let x = slice(x, n, NAME, "continuousStates[]")?;
+        i.set_continuous_states(NAME, x)
+    })
+}
+
+/// The Model Exchange readers that fill an array of `n` (states, derivatives, event
+/// indicators, nominals), by the instance method `read`.
+///
+/// # Safety
+/// `values` must point to `n` writable elements when `n > 0`.
+pub unsafe fn read_continuous<M: Model>(
+    c: fmi3Instance,
+    name: &'static str,
+    what: &str,
+    values: *mut fmi3Float64,
+    n: usize,
+    read: fn(&mut Instance<M>, &str, &mut [f64]) -> CallResult,
+) -> fmi3Status {
+    status::<M>(c, Function::GetContinuousStates, name, |i| {
+        let values = slice_mut(values, n, name, what)?;
+        read(i, name, values)
+    })
+}
+
+/// fmi3GetNumberOfContinuousStates and fmi3GetNumberOfEventIndicators: `count` of the
+/// Model Exchange interface.
+///
+/// # Safety
+/// `n` must be null or valid for writes.
+pub unsafe fn get_number_of<M: Model>(
+    c: fmi3Instance,
+    name: &'static str,
+    n: *mut usize,
+    count: fn(&Instance<M>, &str) -> CallResult<usize>,
+) -> fmi3Status {
+    status::<M>(c, Function::GetNumberOf, name, |i| {
+        *out(n, name, "n")? = count(i, name)?;
+        Ok(())
+    })
 }

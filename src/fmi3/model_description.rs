@@ -11,13 +11,14 @@
 //! the variables name as their `declaredType` (the `fmi` crate's FMI 3.0 parser takes
 //! units only so, and the Reference FMUs write them so); `ModelStructure` entries that
 //! name value references;
-//! and the co-simulation capabilities: no event mode, no intermediate update, no early
-//! return, no input derivatives.
+//! the co-simulation capabilities: no event mode, no intermediate update, no early
+//! return, no input derivatives; and for Model Exchange, `derivative` and the event
+//! indicators as value references.
 
 use crate::fmi::{Causality, Interface, Kind, Variable};
 use crate::fmi2::model_description::{
     default_experiment, flag, hash_token, initial_name, log_categories, push_opt, range_and_start,
-    unit_definitions, variable_attributes, GENERATION_TOOL,
+    state_dependencies, unit_definitions, variable_attributes, GENERATION_TOOL,
 };
 use crate::xml::{attr, document, element, empty, Xml};
 
@@ -42,6 +43,7 @@ fn write_description(interface: &Interface, token: &str) -> String {
         attr("variableNamingConvention", "flat"),
     ];
     document("fmiModelDescription", &root, |w| {
+        model_exchange(w, interface);
         co_simulation(w, interface);
         unit_definitions(w, interface);
         type_definitions(w, interface);
@@ -50,6 +52,28 @@ fn write_description(interface: &Interface, token: &str) -> String {
         model_variables(w, interface);
         model_structure(w, interface);
     })
+}
+
+/// `<ModelExchange>`, for an interface that has one.
+fn model_exchange(w: &mut Xml, interface: &Interface) {
+    if interface.model_exchange.is_none() {
+        return;
+    }
+    empty(
+        w,
+        "ModelExchange",
+        &[
+            attr("modelIdentifier", interface.model_identifier),
+            flag("needsExecutionTool", false),
+            flag("canBeInstantiatedOnlyOncePerProcess", false),
+            flag("canGetAndSetFMUState", true),
+            flag("canSerializeFMUState", true),
+            flag("providesDirectionalDerivatives", false),
+            flag("providesAdjointDerivatives", false),
+            flag("needsCompletedIntegratorStep", false),
+            flag("providesEvaluateDiscreteStates", false),
+        ],
+    );
 }
 
 fn co_simulation(w: &mut Xml, interface: &Interface) {
@@ -167,12 +191,12 @@ fn model_variables(w: &mut Xml, interface: &Interface) {
         ];
         empty(w, "Float64", &time);
         for v in interface.variables {
-            variable(w, v);
+            variable(w, interface, v);
         }
     });
 }
 
-fn variable(w: &mut Xml, v: &Variable) {
+fn variable(w: &mut Xml, interface: &Interface, v: &Variable) {
     let mut a = variable_attributes(v);
     push_opt(
         &mut a,
@@ -180,6 +204,14 @@ fn variable(w: &mut Xml, v: &Variable) {
         FloatType::of(&v.kind).map(FloatType::name),
     );
     range_and_start(&mut a, &v.kind);
+    // A state's derivative names the state by its value reference.
+    if let Some(me) = interface.model_exchange {
+        push_opt(
+            &mut a,
+            "derivative",
+            me.derivative_of(v.vr).map(|k| me.states[k].state),
+        );
+    }
     let element_name = match v.kind {
         Kind::Real { .. } => "Float64",
         Kind::Integer { .. } => "Int32",
@@ -209,7 +241,9 @@ fn model_structure(w: &mut Xml, interface: &Interface) {
             let deps: Vec<String> = v
                 .depends_on
                 .iter()
-                .map(|d| value_reference(interface, d).to_string())
+                .map(|d| value_reference(interface, d))
+                .chain(state_dependencies(interface, v))
+                .map(|vr| vr.to_string())
                 .collect();
             let attributes = [
                 attr("valueReference", v.vr),
@@ -217,12 +251,23 @@ fn model_structure(w: &mut Xml, interface: &Interface) {
             ];
             empty(w, "Output", &attributes);
         }
+        let me = interface.model_exchange;
+        for s in me.map_or(&[][..], |me| me.states) {
+            empty(
+                w,
+                "ContinuousStateDerivative",
+                &[attr("valueReference", s.derivative)],
+            );
+        }
         for v in interface
             .variables
             .iter()
             .filter(|v| initial_name(v.causality) == Some("calculated"))
         {
             empty(w, "InitialUnknown", &[attr("valueReference", v.vr)]);
+        }
+        for &z in me.map_or(&[][..], |me| me.event_indicators) {
+            empty(w, "EventIndicator", &[attr("valueReference", z)]);
         }
     });
 }

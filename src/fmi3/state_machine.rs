@@ -1,14 +1,16 @@
-//! The FMI 3.0 co-simulation state machine without event mode (FMI 3.0, section 4.3.4):
-//! for every function, the states in which a call is legal. The states are the core's:
-//! step complete is FMI 3.0's step mode; a step that returned fmi3Discard leaves the
-//! instance where only inspection, FMU state, terminate, reset and free remain (step
-//! failed), as in FMI 2.0.
+//! The FMI 3.0 state machines of co-simulation without event mode (FMI 3.0, section
+//! 4.3.4) and of Model Exchange (section 3.3): for every function, the states in which a
+//! call is legal. The states are the core's: step complete is FMI 3.0's step mode; a step
+//! that returned fmi3Discard leaves the instance where only inspection, FMU state,
+//! terminate, reset and free remain (step failed), as in FMI 2.0. A co-simulation
+//! instance never reaches event or continuous-time mode, and a Model Exchange instance
+//! never reaches step mode, so one table serves both.
 
 use crate::fmi::state_machine::{Mask, State, ALIVE, READABLE, WRITABLE};
 use State::*;
 
-/// The instance functions of the FMI 3.0 co-simulation API that these FMUs implement;
-/// every other exported function is [`Function::NotProvided`].
+/// The instance functions of the FMI 3.0 API that these FMUs implement; every other
+/// exported function is [`Function::NotProvided`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Function {
     /// fmi3SetDebugLogging
@@ -31,6 +33,20 @@ pub enum Function {
     DoStep,
     /// fmi3GetOutputDerivatives
     GetOutputDerivatives,
+    /// fmi3EnterEventMode (Model Exchange)
+    EnterEventMode,
+    /// fmi3UpdateDiscreteStates, fmi3EnterContinuousTimeMode
+    UpdateDiscreteStates,
+    /// fmi3CompletedIntegratorStep, fmi3SetContinuousStates
+    ContinuousTimeStep,
+    /// fmi3SetTime
+    SetTime,
+    /// fmi3GetContinuousStates, fmi3GetContinuousStateDerivatives,
+    /// fmi3GetEventIndicators, fmi3GetNominalsOfContinuousStates
+    GetContinuousStates,
+    /// fmi3GetNumberOfContinuousStates, fmi3GetNumberOfEventIndicators: constants of the
+    /// interface, answered wherever the instance lives
+    GetNumberOf,
     /// What the model description declares absent (event mode, clocks, derivatives,
     /// configuration mode, per-element dependencies, model exchange and scheduled
     /// execution functions): answered with fmi3Error and a message saying so.
@@ -45,12 +61,19 @@ impl Function {
             Function::SetDebugLogging
             | Function::Reset
             | Function::FmuState
+            | Function::GetNumberOf
             | Function::NotProvided => ALIVE,
             Function::EnterInitializationMode => Mask::of(&[Instantiated]),
             Function::ExitInitializationMode => Mask::of(&[InitializationMode]),
             // Terminate is also accepted after an error, as in FMI 2.0, so that a
             // master's clean-up path does not fail a second time.
-            Function::Terminate => Mask::of(&[StepComplete, StepFailed, Error]),
+            Function::Terminate => Mask::of(&[
+                StepComplete,
+                StepFailed,
+                EventMode,
+                ContinuousTimeMode,
+                Error,
+            ]),
             Function::GetValues => READABLE,
             Function::SetValues => WRITABLE,
             Function::DoStep => Mask::of(&[StepComplete]),
@@ -58,6 +81,18 @@ impl Function {
             Function::GetOutputDerivatives => {
                 Mask::of(&[StepComplete, StepFailed, Terminated, Error])
             }
+            Function::EnterEventMode | Function::ContinuousTimeStep => {
+                Mask::of(&[ContinuousTimeMode])
+            }
+            Function::UpdateDiscreteStates => Mask::of(&[EventMode]),
+            Function::SetTime => Mask::of(&[EventMode, ContinuousTimeMode]),
+            Function::GetContinuousStates => Mask::of(&[
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+                Terminated,
+                Error,
+            ]),
         }
     }
 }

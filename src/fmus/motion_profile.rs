@@ -123,7 +123,7 @@ static INTERFACE: Interface = Interface {
     // corners are time events.
     model_exchange: Some(ModelExchange {
         states: &[],
-        event_indicators: 0,
+        event_indicators: &[],
     }),
     tokens: TokenCache::new(),
 };

@@ -141,6 +141,10 @@ pub mod vr {
     pub const DER_OMEGA_PHI_X: ValueReference = 61;
     /// `der(omega_phi_y)`: angular acceleration of `phi_y`.
     pub const DER_OMEGA_PHI_Y: ValueReference = 62;
+    /// `margin_l_min`: `l_rope - l_min`, an event indicator.
+    pub const MARGIN_L_MIN: ValueReference = 63;
+    /// `margin_l_max`: `l_max - l_rope`, an event indicator.
+    pub const MARGIN_L_MAX: ValueReference = 64;
 }
 
 const fn item(name: &'static str, description: &'static str) -> EnumerationItem {
@@ -171,7 +175,7 @@ pub static SOLVER: EnumerationType = EnumerationType {
 /// What `f_max` allows: the FMI value 0 stands for the crane's "no limit".
 const F_MAX_ALLOWED: &str = "[0, inf), where 0 means no limit";
 
-static VARIABLES: [Variable; 63] = [
+static VARIABLES: [Variable; 65] = [
     Variable::enumeration_parameter("mode", vr::MODE, &DRIVE_MODE, 1, "Drive mode: position (PD loop on x_ref, y_ref), force (f_x, f_y) or kinematic (a_x, a_y)"),
     Variable::real_parameter("M_x", vr::M_X, 10_000.0, "Mass moving along x (girder), payload excluded (> 0)")
         .unit(Unit::KILOGRAM)
@@ -341,6 +345,10 @@ static VARIABLES: [Variable; 63] = [
     Variable::real_output("der(omega_phi_y)", vr::DER_OMEGA_PHI_Y, "Angular acceleration of phi_y, the derivative of omega_phi_y")
         .unit(Unit::RADIAN_PER_SECOND_SQUARED)
         .depends_on(&ACCELERATION_INPUTS),
+    Variable::real_output("margin_l_min", vr::MARGIN_L_MIN, "l_rope - l_min: how far the rope may still be hauled in; the event indicator of l_min (Model Exchange)")
+        .unit(Unit::METRE),
+    Variable::real_output("margin_l_max", vr::MARGIN_L_MAX, "l_max - l_rope: how far the rope may still be paid out; the event indicator of l_max (Model Exchange)")
+        .unit(Unit::METRE),
 ];
 
 /// The inputs every acceleration follows directly: the drive inputs and the hoist's.
@@ -386,8 +394,7 @@ static INTERFACE: Interface = Interface {
     max_output_derivative_order: 0,
     model_exchange: Some(ModelExchange {
         states: &STATES,
-        // l_rope - l_min and l_max - l_rope.
-        event_indicators: 2,
+        event_indicators: &[vr::MARGIN_L_MIN, vr::MARGIN_L_MAX],
     }),
     tokens: TokenCache::new(),
 };
@@ -542,6 +549,7 @@ impl Model for OverheadCrane {
 
     fn calculate(&self, values: &mut Values) {
         let o = self.crane.outputs(&drive_inputs(values));
+        let margins = self.crane.rope_limit_margins();
         let outputs = [
             (vr::X, o.x),
             (vr::Y, o.y),
@@ -573,6 +581,8 @@ impl Model for OverheadCrane {
             (vr::DER_L_ROPE, values.real(vr::L_DOT)),
             (vr::DER_OMEGA_PHI_X, o.accelerations[4]),
             (vr::DER_OMEGA_PHI_Y, o.accelerations[5]),
+            (vr::MARGIN_L_MIN, margins[0]),
+            (vr::MARGIN_L_MAX, margins[1]),
         ];
         for (vr, value) in outputs {
             values.set_real(vr, value);
@@ -608,10 +618,6 @@ impl Model for OverheadCrane {
 
     fn derivatives(&self, values: &Values, dx: &mut [f64]) {
         dx.copy_from_slice(&self.crane.continuous_derivative(&drive_inputs(values)));
-    }
-
-    fn event_indicators(&self, _values: &Values, z: &mut [f64]) {
-        z.copy_from_slice(&self.crane.rope_limit_margins());
     }
 
     /// At a rope limit with the rope still moving past it, the simulation ends, as a

@@ -86,3 +86,18 @@ def test_fmi3_and_fmi2_have_the_same_model_structure(name):
     units2 = {u.name: (u.baseUnit.s, u.baseUnit.m, [d.name for d in u.displayUnits]) for u in fmi2.unitDefinitions}
     units3 = {u.name: (u.baseUnit.s, u.baseUnit.m, [d.name for d in u.displayUnits]) for u in fmi3.unitDefinitions}
     assert units2 == units3
+
+
+@pytest.mark.parametrize("name", FMUS)
+def test_both_versions_declare_the_same_model_exchange_interface(name):
+    # The crane and the profile have Model Exchange in both versions (InputShaper in
+    # neither), with the same states and derivatives; FMI 3.0 names the event indicators
+    # as variables, which FMI 2.0 only counts.
+    fmi2, fmi3 = descriptions(name)
+    assert (fmi2.modelExchange is None) == (fmi3.modelExchange is None) == (name == "InputShaper")
+    pairs = [[(u.variable.derivative.name, u.variable.name) for u in md.derivatives] for md in (fmi2, fmi3)]
+    assert pairs[0] == pairs[1]
+    assert len(pairs[0]) == {"OverheadCrane": 13, "MotionProfile": 0, "InputShaper": 0}[name]
+    indicators = [u.variable.name for u in fmi3.eventIndicators]
+    assert indicators == (["margin_l_min", "margin_l_max"] if name == "OverheadCrane" else [])
+    assert fmi2.numberOfEventIndicators == len(indicators)

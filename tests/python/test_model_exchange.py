@@ -1,19 +1,23 @@
-"""Model Exchange (FMI 2.0): OverheadCrane and MotionProfile inside the importer's solver.
+"""Model Exchange (FMI 2.0 and 3.0): OverheadCrane and MotionProfile inside the importer's
+solver.
 
 fmpy's simulate_fmu(fmi_type="ModelExchange") with its CVode (variable order, variable
-step) and Euler (fixed step) solvers runs the crane and the profile; the results are held
-against the co-simulation interface of the same FMU (its own Dormand-Prince at rtol 1e-10
-for the crane, the closed form for the profile), against conservation laws, and against
-the closed-form times of the events. Then the ME state machine, every function in every
-state, as for co-simulation in test_state_machine.py (FMI 2.0.4, section 3.2.3).
+step) and Euler (fixed step) solvers runs the crane and the profile, in both FMI
+versions; the results are held against the co-simulation interface of the same FMU (its
+own Dormand-Prince at rtol 1e-10 for the crane, the closed form for the profile), against
+conservation laws, and against the closed-form times of the events. Then the ME state
+machine, every function in every state, as for co-simulation in test_state_machine.py
+(FMI 2.0.4, section 3.2.3; FMI 3.0, section 3.3).
 """
 
-from ctypes import POINTER, byref, c_double, c_int, c_size_t, c_uint, c_void_p
+import shutil
+from ctypes import POINTER, byref, c_bool, c_double, c_int, c_size_t, c_uint, c_void_p
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
+from fmpy.fmi3 import FMU3Model
 from fmpy.fmi2 import fmi2Boolean, fmi2Byte, fmi2EventInfo, fmi2FMUstate, fmi2Integer, fmi2Real, fmi2ValueReference
 
 from conftest import Master, fmu_path
@@ -23,6 +27,12 @@ OK, ERROR = 0, 3
 ok, Er = OK, ERROR
 
 CRANE, PROFILE = str(fmu_path("OverheadCrane")), str(fmu_path("MotionProfile"))
+FMI3 = fmu_path("OverheadCrane").parent / "fmi3"
+# Each FMU in both versions: the same model code behind both APIs.
+VERSIONS = {
+    "2.0": {"crane": CRANE, "profile": PROFILE},
+    "3.0": {"crane": str(FMI3 / "OverheadCrane.fmu"), "profile": str(FMI3 / "MotionProfile.fmu")},
+}
 # A free swing in force mode (no drive force): 0.1 rad in x and 0.05 rad in y.
 SWING = {"mode": MODE["force"], "theta_x_0": 0.1, "theta_y_0": 0.05}
 # The CS reference: the crane's own Dormand-Prince, tighter than any ME solver below.
@@ -44,14 +54,16 @@ def final(result, names):
     return np.array([result[n][-1] for n in names])
 
 
+@pytest.mark.parametrize("version", VERSIONS)
 @pytest.mark.parametrize("rigging", [{}, RIGGING], ids=["pendulum", "two-mode"])
-def test_cvode_runs_the_crane_as_its_own_integrator_does(rigging):
+def test_cvode_runs_the_crane_as_its_own_integrator_does(rigging, version):
     # 10 s of free swing: CVode at rtol 1e-9 against the crane's Dormand-Prince at 1e-10.
     # Both integrate the same right-hand side, so the states agree to the solvers'
     # tolerances (1e-6 in angle over 10 s, about 30 periods of the second mode).
     start = SWING | rigging
-    a = me(CRANE, stop_time=10, relative_tolerance=1e-9, start_values=start, output=OUTPUTS)
-    b = cs(CRANE, stop_time=10, output_interval=0.01, start_values=start | TIGHT, output=OUTPUTS)
+    crane = VERSIONS[version]["crane"]
+    a = me(crane, stop_time=10, relative_tolerance=1e-9, start_values=start, output=OUTPUTS)
+    b = cs(crane, stop_time=10, output_interval=0.01, start_values=start | TIGHT, output=OUTPUTS)
     assert a["time"][-1] == pytest.approx(10.0)
     assert np.abs(final(a, OUTPUTS[:7]) - final(b, OUTPUTS[:7])).max() < 1e-6
     # Energy is conserved (no drive force, fixed rope): to CVode's tolerance.
@@ -91,14 +103,17 @@ def test_the_pd_drive_moves_the_crane_as_in_co_simulation():
     assert a["theta_x"].min() < -0.01, "the step swings the payload"
 
 
-def test_hoisting_integrates_the_rope_and_stops_at_its_limit():
+@pytest.mark.parametrize("version", VERSIONS)
+def test_hoisting_integrates_the_rope_and_stops_at_its_limit(version):
     # l_dot = -0.2 m/s from l = 2.5 m reaches l_min = 2.0 m at t = 2.5 s exactly: the
     # event indicator l_rope - l_min crosses zero there, the FMU asks to terminate and
     # says why (logEvents), and fmpy ends the run at the event.
     signal = np.array([(0.0, -0.2)], dtype=[("time", float), ("l_dot", float)])
     messages = []
-    r = me(CRANE, stop_time=10, start_values={"l_min": 2.0}, input=signal, output=["l_rope"],
-           logger=lambda *args: messages.append(args[-1].decode()))
+    # (FMI 3.0 logs nothing unless loggingOn, as its standard says.)
+    r = me(VERSIONS[version]["crane"], stop_time=10, start_values={"l_min": 2.0}, input=signal,
+           output=["l_rope"], logger=lambda *args: messages.append(args[-1].decode()),
+           debug_logging=version == "3.0")
     assert r["time"][-1] == pytest.approx(2.5, abs=1e-6)
     assert r["l_rope"][-1] == pytest.approx(2.0, abs=1e-6)
     # Before the limit the rope length is l + the integral of l_dot.
@@ -120,12 +135,14 @@ def test_the_rope_acceleration_input_changes_the_tension_as_newton_says():
         m.close()
 
 
-def test_the_profile_corners_are_time_events_and_the_references_are_the_closed_form():
+@pytest.mark.parametrize("version", VERSIONS)
+def test_the_profile_corners_are_time_events_and_the_references_are_the_closed_form(version):
     # The paper's move (x 8 m, y 4 m, v_max 0.525 m/s, a_max 0.105 m/s^2, from t = 0): the
     # ramps last v_max / a_max = 5 s, and each axis cruises (d - v_max^2 / a_max) / v_max.
     # With record_events every event is a sample; the output grid (0.45 s) has none of
     # the corners, so the events put them there.
-    r = me(PROFILE, stop_time=30, output_interval=0.45, record_events=True, output=["x_ref", "v_x_ref", "y_ref", "done"])
+    profile = VERSIONS[version]["profile"]
+    r = me(profile, stop_time=30, output_interval=0.45, record_events=True, output=["x_ref", "v_x_ref", "y_ref", "done"])
     v, a = 0.525, 0.105
     ramp = v / a
     corners = [ramp]
@@ -135,7 +152,7 @@ def test_the_profile_corners_are_time_events_and_the_references_are_the_closed_f
     times = r["time"]
     for c in corners:
         assert np.isclose(times, c, rtol=0, atol=1e-12).any(), f"no event at t = {c}"
-    b = cs(PROFILE, stop_time=30, output_interval=0.45, output=["x_ref", "v_x_ref", "y_ref"])
+    b = cs(profile, stop_time=30, output_interval=0.45, output=["x_ref", "v_x_ref", "y_ref"])
     regular = np.isin(times, b["time"])
     # Away from the events the samples are the CS samples (the same closed form).
     for name in ["x_ref", "v_x_ref", "y_ref"]:
@@ -429,3 +446,191 @@ def test_the_co_simulation_checks_hold_for_model_exchange(model):
         other.instantiate()
     assert any("does not match OverheadCrane's GUID" in t for _, _, t, _ in other.messages), other.messages
     other.slave.component = None
+
+
+# ---- FMI 3.0 -----------------------------------------------------------------------------
+
+
+class Model3:
+    """One FMI 3.0 Model Exchange instance through fmpy's FMU3Model, logging on, its
+    messages collected."""
+
+    def __init__(self, name):
+        path = FMI3 / f"{name}.fmu"
+        self.md = read_model_description(str(path))
+        self.directory = extract(str(path))
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+        self.fmu = FMU3Model(
+            guid=self.md.guid,
+            unzipDirectory=self.directory,
+            modelIdentifier=(self.md.modelExchange or self.md.coSimulation).modelIdentifier,
+            instanceName="me3",
+        )
+
+    def instantiate(self):
+        self.fmu.instantiate(loggingOn=True, logMessage=lambda env, status, category, message: self.messages.append((status, message.decode())))
+
+    def errors(self):
+        return [m for status, m in self.messages if status >= ERROR]
+
+    def close(self):
+        if self.fmu.component:
+            self.fmu.freeInstance()
+        else:
+            self.fmu.freeLibrary()
+        shutil.rmtree(self.directory, ignore_errors=True)
+
+
+@pytest.fixture
+def model3():
+    made = []
+
+    def make(name="OverheadCrane"):
+        made.append(Model3(name))
+        return made[-1]
+
+    yield make
+    for m in made:
+        m.close()
+
+
+def enter3(m, state):
+    m.instantiate()
+    if state == "instantiated":
+        return
+    m.fmu.enterInitializationMode(startTime=0.0)
+    if state == "initialization mode":
+        return
+    m.fmu.exitInitializationMode()
+    if state == "event mode":
+        return
+    if state == "error":
+        with pytest.raises(FMICallException):
+            m.fmu.setTime(float("nan"))
+        return
+    m.fmu.updateDiscreteStates()
+    m.fmu.enterContinuousTimeMode()
+    if state == "terminated":
+        m.fmu.terminate()
+
+
+# The co-simulation functions that FMU3Model does not load: their C arguments.
+CO_SIMULATION_3 = {
+    "fmi3DoStep": [c_void_p, c_double, c_double, c_bool, POINTER(c_bool), POINTER(c_bool), POINTER(c_bool), POINTER(c_double)],
+    "fmi3GetOutputDerivatives": [c_void_p, POINTER(c_uint), c_size_t, POINTER(c_int), POINTER(c_double), c_size_t],
+}
+
+
+def invoke3(m, label):
+    f = m.fmu._functions.get(label)
+    if f is None:
+        f = getattr(m.fmu.dll, label)
+        f.argtypes, f.restype = CO_SIMULATION_3[label], c_uint
+    c = m.fmu.component
+    x, n = (c_double * 13)(), c_size_t()
+    flags = [c_bool() for _ in range(5)]
+    theta = (c_uint * 1)(m.vr["theta_x"])
+    if label in ("fmi3ExitInitializationMode", "fmi3EnterEventMode", "fmi3EnterContinuousTimeMode", "fmi3Terminate"):
+        return f(c)
+    if label == "fmi3EnterInitializationMode":
+        return f(c, False, 0.0, 0.0, False, 0.0)
+    if label == "fmi3UpdateDiscreteStates":
+        return f(c, *map(byref, flags), byref(c_double()))
+    if label == "fmi3CompletedIntegratorStep":
+        return f(c, True, byref(flags[0]), byref(flags[1]))
+    if label == "fmi3SetTime":
+        return f(c, 0.0)
+    if label == "fmi3SetContinuousStates":
+        m.fmu._functions["fmi3GetContinuousStates"](c, x, 13)  # the states as they are
+        return f(c, x, 13)
+    if label in ("fmi3GetContinuousStates", "fmi3GetContinuousStateDerivatives", "fmi3GetNominalsOfContinuousStates"):
+        return f(c, x, 13)
+    if label == "fmi3GetEventIndicators":
+        return f(c, x, 2)
+    if label == "fmi3GetNumberOfContinuousStates":
+        status = f(c, byref(n))
+        assert status != OK or n.value == 13
+        return status
+    if label == "fmi3GetFloat64":
+        return f(c, theta, 1, x, 1)
+    if label == "fmi3DoStep":
+        return f(c, 0.0, 0.1, True, *map(byref, flags[:3]), byref(c_double()))
+    if label == "fmi3GetOutputDerivatives":
+        return f(c, theta, 1, (c_int * 1)(1), x, 1)
+    raise KeyError(label)
+
+
+STATES_3 = ["instantiated", "initialization mode", "event mode", "continuous-time mode", "terminated", "error"]
+# FMI 3.0 section 3.3 with the project's choices (as in FMI 2.0: fmi3Terminate also after
+# an error; the counts are answered in every state; co-simulation functions refused).
+# function (row) x state (column)              inst init event cont term error
+TABLE_3 = {
+    "fmi3EnterInitializationMode":             (ok,  Er,  Er,  Er,  Er,  Er),
+    "fmi3ExitInitializationMode":              (Er,  ok,  Er,  Er,  Er,  Er),
+    "fmi3EnterEventMode":                      (Er,  Er,  Er,  ok,  Er,  Er),
+    "fmi3UpdateDiscreteStates":                (Er,  Er,  ok,  Er,  Er,  Er),
+    "fmi3EnterContinuousTimeMode":             (Er,  Er,  ok,  Er,  Er,  Er),
+    "fmi3CompletedIntegratorStep":             (Er,  Er,  Er,  ok,  Er,  Er),
+    "fmi3SetTime":                             (Er,  Er,  ok,  ok,  Er,  Er),
+    "fmi3SetContinuousStates":                 (Er,  Er,  Er,  ok,  Er,  Er),
+    "fmi3GetContinuousStates":                 (Er,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetContinuousStateDerivatives":       (Er,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetEventIndicators":                  (Er,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetNominalsOfContinuousStates":       (Er,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetNumberOfContinuousStates":         (ok,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetFloat64":                          (Er,  ok,  ok,  ok,  ok,  ok),
+    "fmi3Terminate":                           (Er,  Er,  ok,  ok,  Er,  ok),
+    "fmi3DoStep":                              (Er,  Er,  Er,  Er,  Er,  Er),
+    "fmi3GetOutputDerivatives":                (Er,  Er,  Er,  Er,  Er,  Er),
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("state", STATES_3)
+@pytest.mark.parametrize("label", TABLE_3)
+def test_fmi3_every_function_in_every_state_returns_the_prescribed_status(model3, label, state):
+    m = model3()
+    enter3(m, state)
+    m.messages.clear()
+    want = TABLE_3[label][STATES_3.index(state)]
+    assert invoke3(m, label) == want
+    if want == ERROR:
+        assert any(label in t for t in m.errors()), m.messages
+    else:
+        assert m.errors() == []
+
+
+def test_fmi3_derivatives_are_the_fmi2_derivatives_bit_for_bit(model, model3):
+    # The same state in both versions' instances gives the same derivatives and event
+    # indicators: one right-hand side behind both APIs.
+    m2, m3 = running(model, start=SWING | RIGGING), model3()
+    m3.instantiate()
+    m3.fmu.enterInitializationMode(startTime=0.0)
+    m3.fmu.setInt64([m3.vr["mode"]], [MODE["force"]])
+    m3.fmu.setFloat64([m3.vr[k] for k in ("theta_x_0", "theta_y_0", "m_hook", "l_rigging")],
+                      [SWING["theta_x_0"], SWING["theta_y_0"], RIGGING["m_hook"], RIGGING["l_rigging"]])
+    m3.fmu.exitInitializationMode()
+    m3.fmu.updateDiscreteStates()
+    m3.fmu.enterContinuousTimeMode()
+    assert m3.fmu.getNumberOfContinuousStates() == 13 and m3.fmu.getNumberOfEventIndicators() == 2
+    rng = np.random.default_rng(3)
+    for _ in range(10):
+        x = (fmi2Real * 13)(*(list(rng.normal(0, 0.2, 8)) + [2.0 + rng.random()] + list(rng.normal(0, 0.2, 4))))
+        results = []
+        for set_x, get_dx, get_z, instance in [
+            (m2.slave.setContinuousStates, m2.slave.getDerivatives, m2.slave.getEventIndicators, m2),
+            (m3.fmu.setContinuousStates, m3.fmu.getContinuousStateDerivatives, m3.fmu.getEventIndicators, m3),
+        ]:
+            dx, z = (fmi2Real * 13)(), (fmi2Real * 2)()
+            set_x(x, 13)
+            get_dx(dx, 13)
+            get_z(z, 2)
+            results.append((list(dx), list(z)))
+        assert results[0] == results[1]
+
+
+def test_fmi3_input_shaper_refuses_model_exchange(model3):
+    m = model3("InputShaper")
+    with pytest.raises(Exception):
+        m.instantiate()
+    assert any("co-simulation FMU only" in t for t in m.errors()), m.messages

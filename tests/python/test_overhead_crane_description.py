@@ -45,6 +45,7 @@ OUTPUTS = {
     "omega_phi_x": "rad/s", "omega_phi_y": "rad/s",
     "der(v_x)": "m/s2", "der(v_y)": "m/s2", "der(omega_x)": "rad/s2", "der(omega_y)": "rad/s2",
     "der(l_rope)": "m/s", "der(omega_phi_x)": "rad/s2", "der(omega_phi_y)": "rad/s2",
+    "margin_l_min": "m", "margin_l_max": "m",
 }
 # Model Exchange: each continuous state and the output that is its derivative.
 STATES = {
