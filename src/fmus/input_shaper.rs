@@ -491,23 +491,30 @@ impl Model for InputShaper {
 
     /// y' = sum_i A_i u'(t - t_i) with fixed delays, from the inputs' slopes (the current
     /// one set by fmi2SetRealInputDerivatives, the delayed ones recorded with their pieces);
-    /// the shortfall is then constant. With tracking delays it is not provided.
+    /// the shortfall is then constant. With tracking delays, the plain form's
+    /// `sum_k A_k u'(t - tau_k) (1 - tau_k')` and the shortfall's rate; the Jacobian form's
+    /// outputs have none (their weights follow f_n_in over the coming step).
     fn output_derivative(
         &self,
         values: &Values,
         vr: ValueReference,
         _order: i32,
     ) -> Result<f64, String> {
+        let slopes = [values.slope(vr::U_X), values.slope(vr::U_Y)];
         match (&self.filter, vr) {
-            (Filter::Fixed { x, .. }, vr::Y_X) => {
-                Ok(x.output_rate(self.time, values.slope(vr::U_X)))
-            }
-            (Filter::Fixed { y, .. }, vr::Y_Y) => {
-                Ok(y.output_rate(self.time, values.slope(vr::U_Y)))
-            }
+            (Filter::Fixed { x, .. }, vr::Y_X) => Ok(x.output_rate(self.time, slopes[0])),
+            (Filter::Fixed { y, .. }, vr::Y_Y) => Ok(y.output_rate(self.time, slopes[1])),
             (Filter::Fixed { .. }, vr::SHORTFALL_X | vr::SHORTFALL_Y) => Ok(0.0),
-            (Filter::Tracking { .. }, _) => {
-                Err("not provided with track_frequency, whose delays change with f_n_in".into())
+            (Filter::Tracking { shaper, x, y, .. }, vr::Y_X | vr::Y_Y) => {
+                let rates = shaper.output_rates([x, y], slopes).ok_or(
+                    "with jacobian_form the weights 1 - tau_k' change at the rate of f_n_in over \
+                     the coming step, which the FMU learns only when the step is taken (the \
+                     plain form, jacobian_form = false, gives it)",
+                )?;
+                Ok(rates[usize::from(vr == vr::Y_Y)])
+            }
+            (Filter::Tracking { shaper, x, y, .. }, vr::SHORTFALL_X | vr::SHORTFALL_Y) => {
+                Ok(shaper.shortfall_rates([x, y])[usize::from(vr == vr::SHORTFALL_Y)])
             }
             _ => Err("not a continuous output".into()),
         }

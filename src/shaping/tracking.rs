@@ -175,6 +175,40 @@ impl TrackingShaper {
         y
     }
 
+    /// The rate of change of [`outputs`](Self::outputs) now, in the plain form, with the
+    /// inputs' current `slopes`: `sum_k A_k u'(t - tau_k) (1 - tau_k')`, where
+    /// `1 - tau_k' = f(t) / f(t - tau_k)` needs only the frequencies so far. `None` in the
+    /// Jacobian form: its weights `f(t) / f(t - tau_k)` change at the rate of the
+    /// frequency over the coming step, which the shaper learns only when the step is taken.
+    pub fn output_rates<const N: usize>(
+        &self,
+        histories: [&InputHistory; N],
+        slopes: [f64; N],
+    ) -> Option<[f64; N]> {
+        if self.form == Form::Jacobian {
+            return None;
+        }
+        let mut rates = [0.0; N];
+        for (&a, _) in self
+            .amplitudes
+            .iter()
+            .zip(&self.phases)
+            .filter(|(_, &p)| p == 0.0)
+        {
+            for (rate, slope) in rates.iter_mut().zip(slopes) {
+                *rate += a * slope;
+            }
+        }
+        let frequency_now = self.clock.frequency();
+        for (_, a, lagged) in self.delayed() {
+            let compression = frequency_now / lagged.frequency;
+            for (rate, history) in rates.iter_mut().zip(histories) {
+                *rate += a * compression * history.slope_at(lagged.time);
+            }
+        }
+        Some(rates)
+    }
+
     /// How fast the changing delays lose the second integral of each signal, now: in the
     /// Jacobian form on an acceleration, the travel the carts will end short by grows at
     /// `-sum_k A_k U(t - tau_k) tau_k'`, with `U` the integral of the input (the velocity)
@@ -284,6 +318,42 @@ mod tests {
             shaper.advance(h, frequency(t + h)).unwrap();
         }
         out
+    }
+
+    #[test]
+    fn the_plain_output_rate_is_the_slope_of_the_output_while_the_frequency_changes() {
+        // At every 0.05 s of a run through the pulse while the rope shortens (5 .. 8 s),
+        // a step of 1e-6 s from that point: (y(t + dt) - y(t)) / dt against the rate,
+        // which needs only the frequencies so far (its error is O(dt), the input's and
+        // the frequency's curvature times dt: below 1e-6 here). The Jacobian form has none.
+        let h = 0.05;
+        let mut shaper = tracking(Form::Plain, hoisting_frequency(0.0));
+        let mut history = InputHistory::new(0.0);
+        let mut checked = 0;
+        for k in 0..240 {
+            let t = k as f64 * h;
+            let (u, slope) = pulse(t);
+            let rate = shaper.output_rates([&history], [slope]).unwrap()[0];
+            history.record(t, u, slope, shaper.horizon());
+            let (mut ahead, mut history_ahead) = (shaper.clone(), history.clone());
+            let dt = 1e-6;
+            let y = shaper.output(&history, u);
+            ahead.advance(dt, hoisting_frequency(t + dt)).unwrap();
+            let (u_ahead, slope_ahead) = pulse(t + dt);
+            history_ahead.record(t + dt, u_ahead, slope_ahead, shaper.horizon());
+            let difference = (ahead.output(&history_ahead, u_ahead) - y) / dt;
+            assert!(
+                (difference - rate).abs() < 1e-6,
+                "t = {t}: {difference} against {rate}"
+            );
+            checked += usize::from(rate.abs() > 1e-3);
+            shaper.advance(h, hoisting_frequency(t + h)).unwrap();
+        }
+        assert!(checked >= 40, "the rate was exercised: {checked}");
+        let jacobian = tracking(Form::Jacobian, F_N);
+        assert!(jacobian
+            .output_rates([&InputHistory::new(0.0)], [0.0])
+            .is_none());
     }
 
     #[test]

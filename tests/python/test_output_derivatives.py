@@ -1,7 +1,8 @@
 """Output derivatives (fmi2GetRealOutputDerivatives, fmi3GetOutputDerivatives): MotionProfile
 gives its references' derivatives in closed form up to order 2, InputShaper the derivative
-of its shaped outputs from the input derivatives it received (order 1, fixed delays), and
-OverheadCrane none; maxOutputDerivativeOrder says so in both model descriptions.
+of its shaped outputs from the input derivatives it received (order 1; fixed delays, and
+tracking delays in the plain form), and OverheadCrane none; maxOutputDerivativeOrder says
+so in both model descriptions.
 
 Expected values: the profile's own outputs (a position's derivative is its velocity, ...),
 the cosine blend's derivatives written out here, and sum A_i u'(t - t_i) for a ramp input.
@@ -84,17 +85,51 @@ def test_the_shapers_derivative_is_the_shaped_input_rate(master):
         assert dy_y == 0.0
 
 
+def test_the_tracking_shapers_derivative_is_the_slope_of_its_output(master):
+    # ZVD tracking f_n_in as it rises from 0.3153 Hz to 0.35 Hz over 2 .. 6 s (a rope
+    # hauled in), on u = sin(t) given with its derivative cos(t): in the plain form
+    # y' = sum_k A_k u'(t - tau_k) (1 - tau_k'), against the slope of the output over a
+    # step of 1e-6 s taken from a state saved at each communication point (O(dt) = 1e-6).
+    # The shortfall's rate, 0 in the plain form, is checked in the Jacobian form: it is
+    # the slope of the shortfall output.
+    for jacobian in (False, True):
+        m = master("InputShaper", f"tracking-{jacobian}").start(
+            {"shaper": ITEMS["ZVD"], "f_n": F_N, "track_frequency": True, "f_n_min": 0.1, "jacobian_form": jacobian}
+        )
+        frequency = lambda t: F_N + (0.35 - F_N) * min(max((t - 2.0) / 4.0, 0.0), 1.0)  # noqa: E731
+        h, t, checked = 0.05, 0.0, 0
+        watched = "shortfall_x" if jacobian else "y_x"
+        for _ in range(200):
+            m.set("u_x", math.sin(t))
+            m.slave.setRealInputDerivatives([m.vr["u_x"]], [1], [math.cos(t)])
+            rate = derivatives(m, [watched], 1)[0]
+            state = m.slave.getFMUstate()
+            before, dt = m.real(watched), 1e-6
+            m.set("f_n_in", frequency(t + dt))
+            m.slave.doStep(t, dt)
+            m.set("u_x", math.sin(t + dt))
+            slope = (m.real(watched) - before) / dt
+            assert abs(slope - rate) < 1e-5, (t, slope, rate)
+            checked += abs(rate) > 1e-3
+            m.slave.setFMUstate(state)
+            m.slave.freeFMUstate(state)
+            m.set("f_n_in", frequency(t + h))
+            m.slave.doStep(t, h)
+            t += h
+        assert checked > 50, checked
+
+
 def test_orders_beyond_the_declared_and_tracking_delays_are_refused_with_the_reason(master):
     m = master().start()
     m.slave.doStep(0.0, 0.01)
     with pytest.raises(FMICallException):
         derivatives(m, ["y_x"], 2)
     assert any("order = 2 for y_x is not provided: the allowed orders are 1 to 1" in t for _, _, t, _ in m.errors())
-    tracking = master("InputShaper", "tracking").start({"track_frequency": True})
+    tracking = master("InputShaper", "tracking").start({"track_frequency": True, "jacobian_form": True})
     tracking.slave.doStep(0.0, 0.01)
     with pytest.raises(FMICallException):
         derivatives(tracking, ["y_x"], 1)
-    assert any("not provided with track_frequency" in t for _, _, t, _ in tracking.errors())
+    assert any("with jacobian_form the weights 1 - tau_k' change at the rate of f_n_in" in t for _, _, t, _ in tracking.errors())
     crane = master("OverheadCrane").start()
     crane.slave.doStep(0.0, 0.01)
     with pytest.raises(FMICallException):
