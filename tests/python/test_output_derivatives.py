@@ -12,6 +12,7 @@ import math
 import zipfile
 import xml.etree.ElementTree as ET
 
+import numpy as np
 import pytest
 from fmpy.fmi1 import FMICallException
 
@@ -175,3 +176,37 @@ def test_forwarded_derivatives_make_the_pd_crane_independent_of_the_step(master)
         forwarded = paper.simulate(case, h=h, forward=True).metrics(0)["residual"]
         assert forwarded == pytest.approx(reference, rel=0.01), h
         assert abs(held / reference - 1) > 0.15, h
+
+
+def test_forwarded_derivatives_make_the_two_mode_crane_follow_the_continuous_input():
+    # The two-mode plant (a 700 kg hook, the payload on 1 m of rigging: modes at 0.269 and
+    # 1.94 Hz) on the PD drive, ZV on both modes (convolved), the paper's move. The
+    # continuous-input solution is taken at 1 ms with the derivatives forwarded. At 10 and
+    # 20 ms, held inputs put the hoist rope's angle 6e-5 and 1.1e-4 rad off it (of a
+    # 1.1e-2 rad swing); forwarding the derivatives brings it within 2e-6 rad, at least 30
+    # times closer. (The sampled residual itself is no measure here: sampling the 1.94 Hz
+    # mode at 20 ms moves its peak by several per cent.)
+    import paper
+    import two_mode
+
+    rig = "hook 10 %, rigging 1 m"
+    f1, f2 = two_mode.design_modes(rig)
+    m_hook, l_rigging = two_mode.RIGS[rig]
+    extra = {
+        "OverheadCrane": {"m_hook": m_hook, "l_rigging": l_rigging},
+        "InputShaper": {"shaper2": paper.SHAPER_ITEMS["ZV"], "f_n2": f2},
+    }
+    case = paper.Case("ZV", "PD", 2.5, 7000.0)
+    continuous = paper.simulate(case, f_n=f1, extra=extra, h=0.001, forward=True)
+
+    def distance(run):
+        # At the communication points both runs have (every 10 or 20 ms).
+        common = np.intersect1d(np.round(run.time, 9), np.round(continuous.time, 9))
+        a = np.interp(common, run.time, run.theta[:, 0])
+        b = np.interp(common, continuous.time, continuous.theta[:, 0])
+        return np.abs(a - b).max()
+
+    for h in (0.01, 0.02):
+        held = distance(paper.simulate(case, f_n=f1, extra=extra, h=h))
+        forwarded = distance(paper.simulate(case, f_n=f1, extra=extra, h=h, forward=True))
+        assert forwarded < 2e-6 and held > 30 * forwarded, (h, held, forwarded)
