@@ -10,7 +10,8 @@
 //! functions; besides, whatever the state, the statuses that the arguments alone decide:
 //! fmi2Error for NULL arrays with n > 0, unknown value references, wrong types, a wrong
 //! size, a changed serialized state or a NULL FMU state, and fmi2OK for fmi2Reset and for
-//! the FMU state functions on valid arguments.
+//! the FMU state functions on valid arguments. The Model Exchange functions run on the
+//! same instance, or on a Model Exchange one the program switches to.
 #![no_main]
 
 use antisway::fmi::interface::BaseType;
@@ -80,12 +81,9 @@ fn wrong_instantiate<M: Model>(which: u8) {
             Some(guid),
             Some(&functions),
         ),
-        3 => (
-            Some("x"),
-            fmi2Type_fmi2ModelExchange,
-            Some(guid),
-            Some(&functions),
-        ),
+        // Neither fmi2ModelExchange (0, which the crane and the profile accept) nor
+        // fmi2CoSimulation (1).
+        3 => (Some("x"), 2, Some(guid), Some(&functions)),
         4 => (
             Some("x"),
             fmi2Type_fmi2CoSimulation,
@@ -310,6 +308,7 @@ impl<M: Model> Session<M> {
                     expect(fname, s, ERROR);
                     s
                 }
+                Op::ModelExchange => self.model_exchange(input),
             }
         };
         checked(&name, status);
@@ -526,6 +525,99 @@ impl<M: Model> Session<M> {
     }
 
     /// Free every state still held: fmi2OK in any state but fatal.
+    /// A Model Exchange call chosen by the next byte, or a new instance of either type
+    /// (the FMU states of the old one freed). Arrays of a wrong length or NULL are
+    /// fmi2Error whatever the state.
+    fn model_exchange(&mut self, input: &mut Input) -> fmi2Status {
+        let c = self.fmu.c();
+        let me = M::INTERFACE.model_exchange;
+        let states = me.map_or(0, |me| me.states.len());
+        let indicators = me.map_or(0, |me| me.event_indicators.len());
+        // SAFETY: as in `run`: a live instance, and arrays of at least `n` elements of
+        // live Vecs or NULL.
+        unsafe {
+            match input.u8() % 11 {
+                0 => {
+                    let logging_on = input.bool();
+                    let fresh = if input.bool() {
+                        Fmu::<M>::model_exchange(logging_on)
+                    } else {
+                        Some(Fmu::<M>::new(logging_on))
+                    };
+                    if let Some(fmu) = fresh {
+                        self.free_states();
+                        self.fmu = fmu;
+                        (self.time, self.start) = (0.0, 0.0);
+                    }
+                    OK
+                }
+                1 => ffi::enter_event_mode::<M>(c),
+                2 => ffi::enter_continuous_time_mode::<M>(c),
+                3 => {
+                    let mut info = std::mem::MaybeUninit::<fmi2EventInfo>::zeroed();
+                    let null = input.u8() == 0xff;
+                    let out = if null { null_mut() } else { info.as_mut_ptr() };
+                    let s = ffi::new_discrete_states::<M>(c, out);
+                    if null {
+                        expect("fmi2NewDiscreteStates", s, ERROR);
+                    }
+                    s
+                }
+                4 => {
+                    let (mut event, mut stop) = (0, 0);
+                    let null = input.u8() == 0xff;
+                    let event_ptr: *mut fmi2Boolean = if null { null_mut() } else { &mut event };
+                    let s = ffi::completed_integrator_step::<M>(c, event_ptr, &mut stop);
+                    if null {
+                        expect("fmi2CompletedIntegratorStep", s, ERROR);
+                    }
+                    s
+                }
+                5 => ffi::set_time::<M>(c, input.f64()),
+                which => {
+                    let n = input.u8() as usize % 16;
+                    let mut x: Vec<f64> = (0..n).map(|_| input.f64()).collect();
+                    let null = input.u8() == 0xff;
+                    let (name, s, expected) = match which {
+                        6 => (
+                            "fmi2SetContinuousStates",
+                            ffi::set_continuous_states::<M>(c, ptr(&x, null), n),
+                            states,
+                        ),
+                        7 => (
+                            "fmi2GetContinuousStates",
+                            ffi::get_continuous_states::<M>(c, ptr_mut(&mut x, null), n),
+                            states,
+                        ),
+                        8 => (
+                            "fmi2GetDerivatives",
+                            ffi::get_derivatives::<M>(c, ptr_mut(&mut x, null), n),
+                            states,
+                        ),
+                        9 => (
+                            "fmi2GetEventIndicators",
+                            ffi::get_event_indicators::<M>(c, ptr_mut(&mut x, null), n),
+                            indicators,
+                        ),
+                        _ => (
+                            "fmi2GetNominalsOfContinuousStates",
+                            ffi::get_nominals_of_continuous_states::<M>(
+                                c,
+                                ptr_mut(&mut x, null),
+                                n,
+                            ),
+                            states,
+                        ),
+                    };
+                    if n != expected || (null && n > 0) {
+                        expect(name, s, ERROR);
+                    }
+                    s
+                }
+            }
+        }
+    }
+
     fn free_states(&mut self) {
         for slot in &mut self.slots {
             // SAFETY: `c` is a live instance of `M`; `slot` is NULL or a live state of it.

@@ -92,18 +92,34 @@ pub struct Fmu<M: Model> {
 impl<M: Model> Fmu<M> {
     /// A new co-simulation instance with the right GUID.
     pub fn new(logging_on: bool) -> Self {
+        Self::of_type(fmi2Type_fmi2CoSimulation, logging_on)
+            .expect("fmi2Instantiate refused a correct call")
+    }
+
+    /// A new Model Exchange instance with the right GUID, for a model that has the
+    /// interface; `None` (after checking that fmi2Instantiate refused) for one without.
+    pub fn model_exchange(logging_on: bool) -> Option<Self> {
+        let fmu = Self::of_type(fmi2Type_fmi2ModelExchange, logging_on);
+        assert_eq!(
+            fmu.is_some(),
+            M::INTERFACE.model_exchange.is_some(),
+            "fmi2Instantiate for Model Exchange"
+        );
+        fmu
+    }
+
+    fn of_type(fmu_type: fmi2Type, logging_on: bool) -> Option<Self> {
         let c = instantiate::<M>(
             Some("fuzz"),
-            fmi2Type_fmi2CoSimulation,
+            fmu_type,
             Some(model_guid::<M>()),
             Some(&callbacks()),
             logging_on,
         );
-        assert!(!c.is_null(), "fmi2Instantiate refused a correct call");
-        Self {
+        (!c.is_null()).then_some(Self {
             c,
             model: PhantomData,
-        }
+        })
     }
 
     /// The instance pointer, a live instance of `M` until `self` is dropped.
@@ -305,10 +321,11 @@ pub enum Op {
     GetStatus,
     Strings,
     NotProvided,
+    ModelExchange,
 }
 
 impl Op {
-    const ALL: [Op; 18] = [
+    const ALL: [Op; 19] = [
         Op::SetupExperiment,
         Op::EnterInitializationMode,
         Op::ExitInitializationMode,
@@ -327,6 +344,7 @@ impl Op {
         Op::GetStatus,
         Op::Strings,
         Op::NotProvided,
+        Op::ModelExchange,
     ];
 
     /// The operation of an opcode byte.

@@ -371,8 +371,7 @@ pub unsafe fn set_fmu_state<M: Model>(
 ) -> Status {
     status::<M>(c, allowed, name, |i| {
         let snapshot = handle::<M, Snapshot<M>>(state).ok_or_else(|| not_a_state(name))?;
-        i.restore(&snapshot.inner);
-        Ok(())
+        i.restore(name, &snapshot.inner)
     })
 }
 

@@ -573,9 +573,18 @@ impl<M: Model> Instance<M> {
         self.now.clone()
     }
 
-    /// fmi2SetFMUstate: continue from `snapshot`.
-    pub fn restore(&mut self, snapshot: &Snapshot<M>) {
+    /// SetFMUstate (the API function `name`): continue from `snapshot`, which must be of
+    /// an instance of this interface type.
+    pub fn restore(&mut self, name: &str, snapshot: &Snapshot<M>) -> CallResult {
+        if !self.interface_type.states().contains(snapshot.state) {
+            return Err(CallError::Error(format!(
+                "{name}: the FMU state was taken in {}, a state of the other interface type; this instance is for {:?}",
+                snapshot.state.name(),
+                self.interface_type
+            )));
+        }
         self.now = snapshot.clone();
+        Ok(())
     }
 
     /// fmi2SerializeFMUstate: the bytes of `snapshot`.

@@ -634,3 +634,15 @@ def test_fmi3_input_shaper_refuses_model_exchange(model3):
     with pytest.raises(Exception):
         m.instantiate()
     assert any("co-simulation FMU only" in t for t in m.errors()), m.messages
+
+
+def test_an_fmu_state_of_the_other_interface_type_is_refused_by_set_fmu_state(model, master):
+    # fmi2SetFMUstate with a state taken from a co-simulation instance in step complete:
+    # an ME instance has no such state, so it refuses and keeps its own.
+    cs_instance = master("OverheadCrane").start()
+    state = cs_instance.slave.getFMUstate()
+    m = running(model)
+    with pytest.raises(FMICallException):
+        m.slave.setFMUstate(state)
+    assert any("a state of the other interface type; this instance is for ModelExchange" in t for _, _, t, _ in m.errors())
+    cs_instance.slave.freeFMUstate(state)
