@@ -8,7 +8,11 @@
 //! fmi2SetFMUstate to both states with a step after each (results compared), fmi2GetFMUstate
 //! into an existing state, one refused call (an unknown value reference, which logs an
 //! error and puts the instance into the error state), then fmi2FreeFMUstate of every state
-//! and fmi2FreeInstance. Every cycle with its own parameters, so the designs differ.
+//! and fmi2FreeInstance. Every cycle with its own parameters, so the designs differ. For
+//! the FMUs with Model Exchange (the crane, the profile) each cycle also runs a Model
+//! Exchange instance: the event iteration, 10 explicit Euler steps through fmi2SetTime,
+//! fmi2SetContinuousStates, fmi2GetDerivatives and fmi2GetEventIndicators, an FMU state
+//! round trip, and fmi2FreeInstance.
 //!
 //!     cargo run --release --example fmu_cycles -- [cycles per FMU, default 1000]
 //!
@@ -19,8 +23,9 @@
 use antisway::fmus::{input_shaper, motion_profile, overhead_crane};
 use antisway::shaping::ShaperKind;
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, ModelExchange};
 use fmi::traits::{FmiImport, FmiStatus};
+use fmi::EventFlags;
 use std::time::Instant;
 
 const H: f64 = 0.01;
@@ -134,6 +139,39 @@ fn cycle(import: &Fmi2Import, fmu: &Fmu, i: usize) {
     // Dropping the instance frees both FMU states and then the instance.
 }
 
+/// The Model Exchange cycle of an FMU that has the interface (a no-op for one without).
+fn exchange_cycle(import: &Fmi2Import, fmu: &Fmu) {
+    let md = import.model_description();
+    if md.model_exchange.is_none() {
+        return;
+    }
+    let (nx, nz) = (md.num_states(), md.num_event_indicators());
+    let mut instance = import.instantiate_me("cycle-me", false, true).unwrap();
+    instance.setup_experiment(None, 0.0, None).unwrap();
+    instance.enter_initialization_mode().unwrap();
+    instance.exit_initialization_mode().unwrap();
+    let mut flags = EventFlags::default();
+    instance.new_discrete_states(&mut flags).unwrap();
+    instance.enter_continuous_time_mode().unwrap();
+    let (mut x, mut dx, mut z) = (vec![0.0; nx], vec![0.0; nx], vec![0.0; nz]);
+    instance.get_continuous_states(&mut x).unwrap();
+    let state = instance.get_fmu_state().unwrap();
+    let bytes = instance.serialize_fmu_state(&state).unwrap();
+    for k in 0..STEPS {
+        instance.get_derivatives(&mut dx).unwrap();
+        x.iter_mut().zip(&dx).for_each(|(x, d)| *x += H * d);
+        instance.set_time((k + 1) as f64 * H).unwrap();
+        instance.set_continuous_states(&x).unwrap();
+        instance.get_event_indicators(&mut z).unwrap();
+    }
+    let mut y = vec![0.0; fmu.outputs.len()];
+    instance.get_real(fmu.outputs, &mut y).unwrap();
+    assert!(y.iter().all(|v| v.is_finite()), "{} (ME): {y:?}", fmu.name);
+    let restored = instance.deserialize_fmu_state(&bytes).unwrap();
+    instance.set_fmu_state(&restored).ok().unwrap();
+    instance.terminate().unwrap();
+}
+
 fn main() {
     let cycles: usize = std::env::args()
         .nth(1)
@@ -147,12 +185,14 @@ fn main() {
         // keeps it loaded, as in a master, so that the cycles do not measure the dynamic
         // loader (each load costs valgrind a quarter of a second of reading symbols).
         cycle(&import, fmu, 0);
+        exchange_cycle(&import, fmu);
         let _loaded = import
             .binding(fmu.name)
             .expect("the FMU's shared library loads");
         let start = Instant::now();
         for i in 1..cycles {
             cycle(&import, fmu, i);
+            exchange_cycle(&import, fmu);
         }
         println!(
             "{}: {cycles} cycles in {:.2} s",
