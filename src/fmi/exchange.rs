@@ -3,7 +3,7 @@
 //! the model (FMI 2.0 chapter 3). The state machine, the value access, the FMU state and
 //! the one place that turns errors into statuses are the co-simulation instance's.
 
-use super::instance::{CallError, CallResult, Instance, InterfaceType};
+use super::instance::{uninitialized, CallError, CallResult, Instance, InterfaceType};
 use super::interface::ModelExchange;
 use super::model::{DiscreteUpdate, Model};
 use super::state_machine::State;
@@ -69,10 +69,7 @@ impl<M: Model> Instance<M> {
     pub fn new_discrete_states(&mut self, name: &str) -> CallResult<DiscreteUpdate> {
         self.refresh()?;
         let values = &self.now.values;
-        let model =
-            self.now.model.as_mut().ok_or_else(|| {
-                CallError::Error(format!("{name}: the model was not initialized"))
-            })?;
+        let model = self.now.model.as_mut().ok_or_else(|| uninitialized(name))?;
         let update = model.update_discrete_states(values);
         self.now.values_changed = true;
         if let Some(why) = &update.terminate {
@@ -88,10 +85,7 @@ impl<M: Model> Instance<M> {
                 "{name}: time = {t} is not allowed: it must be finite"
             )));
         }
-        let model =
-            self.now.model.as_mut().ok_or_else(|| {
-                CallError::Error(format!("{name}: the model was not initialized"))
-            })?;
+        let model = self.now.model.as_mut().ok_or_else(|| uninitialized(name))?;
         model.set_time(t);
         self.now.time = t;
         self.now.values_changed = true;
@@ -110,10 +104,7 @@ impl<M: Model> Instance<M> {
                 state.name, x[k]
             )));
         }
-        let model =
-            self.now.model.as_mut().ok_or_else(|| {
-                CallError::Error(format!("{name}: the model was not initialized"))
-            })?;
+        let model = self.now.model.as_mut().ok_or_else(|| uninitialized(name))?;
         model.set_continuous_states(x);
         self.now.values_changed = true;
         Ok(())

@@ -291,10 +291,7 @@ impl<M: Model> Instance<M> {
     /// The model, once built (from initialization mode on), or the error of the API
     /// function `name` that needs it.
     pub(super) fn model(&self, name: &str) -> CallResult<&M> {
-        self.now
-            .model
-            .as_ref()
-            .ok_or_else(|| CallError::Error(format!("{name}: the model was not initialized")))
+        self.now.model.as_ref().ok_or_else(|| uninitialized(name))
     }
 
     /// fmi2Terminate.
@@ -537,10 +534,7 @@ impl<M: Model> Instance<M> {
                 t + h
             )));
         }
-        let model =
-            self.now.model.as_mut().ok_or_else(|| {
-                CallError::Error(format!("{name}: the model was not initialized"))
-            })?;
+        let model = self.now.model.as_mut().ok_or_else(|| uninitialized(name))?;
         match model.do_step(&self.now.values, t, h) {
             Ok(()) => {
                 self.now.time = t + h;
@@ -696,7 +690,13 @@ fn read_bool(r: &mut StateReader<'_>) -> Result<bool, SnapshotError> {
     }
 }
 
-/// [`refusal`] as the error of the API function `name`.
+/// The error of the API function `name` that needs the model before it is built.
+#[cold]
+#[inline(never)]
+pub(super) fn uninitialized(name: &str) -> CallError {
+    CallError::Error(format!("{name}: the model was not initialized"))
+}
+
 /// The error of a call `name` that is not allowed in `state`.
 #[cold]
 #[inline(never)]

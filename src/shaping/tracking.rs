@@ -151,17 +151,8 @@ impl TrackingShaper {
         histories: [&InputHistory; N],
         current: [f64; N],
     ) -> [f64; N] {
-        let mut y = [0.0; N];
-        for (&a, _) in self
-            .amplitudes
-            .iter()
-            .zip(&self.phases)
-            .filter(|(_, &p)| p == 0.0)
-        {
-            for (y, u) in y.iter_mut().zip(current) {
-                *y += a * u;
-            }
-        }
+        let undelayed = self.undelayed_amplitude();
+        let mut y = current.map(|u| undelayed * u);
         let frequency_now = self.clock.frequency();
         for (k, a, lagged) in self.delayed() {
             let weight = match self.form {
@@ -188,17 +179,8 @@ impl TrackingShaper {
         if self.form == Form::Jacobian {
             return None;
         }
-        let mut rates = [0.0; N];
-        for (&a, _) in self
-            .amplitudes
-            .iter()
-            .zip(&self.phases)
-            .filter(|(_, &p)| p == 0.0)
-        {
-            for (rate, slope) in rates.iter_mut().zip(slopes) {
-                *rate += a * slope;
-            }
-        }
+        let undelayed = self.undelayed_amplitude();
+        let mut rates = slopes.map(|slope| undelayed * slope);
         let frequency_now = self.clock.frequency();
         for (_, a, lagged) in self.delayed() {
             let compression = frequency_now / lagged.frequency;
@@ -229,6 +211,16 @@ impl TrackingShaper {
             }
         }
         rates
+    }
+
+    /// The amplitude of the impulses without delay (phase 0: the first).
+    fn undelayed_amplitude(&self) -> f64 {
+        self.amplitudes
+            .iter()
+            .zip(&self.phases)
+            .filter(|(_, &p)| p == 0.0)
+            .map(|(&a, _)| a)
+            .sum()
     }
 
     /// The delayed impulses now: their index, amplitude, and the instant their delay
