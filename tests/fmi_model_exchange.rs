@@ -6,68 +6,14 @@
 
 use antisway::fmus::motion_profile::vr as profile;
 use antisway::fmus::overhead_crane::vr as crane;
-use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, InstanceME, ModelExchange};
+use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
 use fmi::EventFlags;
 
 mod common;
 
-use common::import;
+use common::{import, rk4, start_me as started, STATES};
 
-const STATES: usize = 13;
 const KINEMATIC: i32 = 3;
-
-/// An ME instance with `reals` and `integers` set, through the event iteration at t = 0
-/// and in continuous-time mode; and the flags of that iteration.
-fn started(
-    import: &Fmi2Import,
-    reals: &[(u32, f64)],
-    integers: &[(u32, i32)],
-) -> (InstanceME, EventFlags) {
-    let mut instance = import.instantiate_me("rust-me", false, false).unwrap();
-    instance.setup_experiment(None, 0.0, None).unwrap();
-    instance.enter_initialization_mode().unwrap();
-    for &(vr, value) in reals {
-        instance.set_real(&[vr], &[value]).unwrap();
-    }
-    for &(vr, value) in integers {
-        instance.set_integer(&[vr], &[value]).unwrap();
-    }
-    instance.exit_initialization_mode().unwrap();
-    let mut flags = EventFlags::default();
-    instance.new_discrete_states(&mut flags).unwrap();
-    instance.enter_continuous_time_mode().unwrap();
-    (instance, flags)
-}
-
-/// `d/dt x` at `(t, x)` from the FMU.
-fn derivative(instance: &mut InstanceME, t: f64, x: &[f64; STATES]) -> [f64; STATES] {
-    instance.set_time(t).unwrap();
-    instance.set_continuous_states(x).unwrap();
-    let mut dx = [0.0; STATES];
-    instance.get_derivatives(&mut dx).unwrap();
-    dx
-}
-
-/// Classical RK4 from the FMU's state at t = 0 to `t_end` in `n` steps; the state then.
-fn rk4(instance: &mut InstanceME, t_end: f64, n: usize) -> [f64; STATES] {
-    let mut x = [0.0; STATES];
-    instance.get_continuous_states(&mut x).unwrap();
-    let h = t_end / n as f64;
-    let along =
-        |x: &[f64; STATES], k: &[f64; STATES], c: f64| std::array::from_fn(|i| x[i] + c * k[i]);
-    for step in 0..n {
-        let t = step as f64 * h;
-        let k1 = derivative(instance, t, &x);
-        let k2 = derivative(instance, t + h / 2.0, &along(&x, &k1, h / 2.0));
-        let k3 = derivative(instance, t + h / 2.0, &along(&x, &k2, h / 2.0));
-        let k4 = derivative(instance, t + h, &along(&x, &k3, h));
-        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
-    }
-    instance.set_time(t_end).unwrap();
-    instance.set_continuous_states(&x).unwrap();
-    x
-}
 
 #[test]
 fn a_masters_rk4_swings_the_crane_with_the_pendulum_period() {
@@ -78,7 +24,7 @@ fn a_masters_rk4_swings_the_crane_with_the_pendulum_period() {
     let start = [(crane::THETA_X_0, 0.01)];
     let (mut me, _) = started(&import, &start, &[(crane::MODE, KINEMATIC)]);
     let half_period = std::f64::consts::PI * (2.5f64 / 9.81).sqrt();
-    let x = rk4(&mut me, half_period, 2000);
+    let x = rk4(&mut me, 0.0, half_period, 2000);
     assert!((x[2] + 0.01).abs() < 1e-6, "theta_x = {}", x[2]);
     // The outputs follow the states the master set.
     let mut theta = [0.0];
@@ -106,7 +52,7 @@ fn model_exchange_and_co_simulation_agree_on_a_two_mode_swing() {
     let (mut me, _) = started(&import, &reals, &integers);
     let mut energy = [[0.0]; 2];
     me.get_real(&[crane::E], &mut energy[0]).unwrap();
-    let x = rk4(&mut me, 3.0, 3000);
+    let x = rk4(&mut me, 0.0, 3.0, 3000);
     me.get_real(&[crane::E], &mut energy[1]).unwrap();
     assert!(
         (energy[1][0] - energy[0][0]).abs() < 1e-9 * energy[0][0].abs(),

@@ -1,8 +1,9 @@
 //! The same numbers on every platform, and in both FMI versions. The paper's cases
 //! (MotionProfile -> InputShaper -> OverheadCrane, the master of examples/paper.py) run
 //! through the `fmi` crate against the built FMI 2.0 and FMI 3.0 FMUs, and the FMI 2.0
-//! state-machine table (every function in every state) against the FMI 2.0 ones; each is
-//! written as a record, `target/platform-parity/fmi<N>-<platform>.txt`.
+//! state-machine table (every function in every state) and a Model Exchange run (a
+//! master's RK4 on the two-mode crane, the profile's time events) against the FMI 2.0
+//! ones; each is written as a record, `target/platform-parity/fmi<N>-<platform>.txt`.
 //!
 //! Run natively (x86_64 Linux), the test writes the reference records and requires the
 //! FMI 3.0 FMUs to give the FMI 2.0 FMUs' numbers bit for bit (one model code).
@@ -104,6 +105,7 @@ fn every_platform_and_version_computes_the_reference_records_bit_for_bit() {
             "the FMI 3.0 paper cases differ from the FMI 2.0 ones"
         );
         state_machine_table(&mut fmi2);
+        model_exchange(&mut fmi2);
         write_and_compare("fmi2", platform, "linux64", &fmi2);
     }
 }
@@ -534,4 +536,41 @@ fn state_machine_table(record: &mut String) {
             }
         }
     }
+}
+
+// ---- Model Exchange ------------------------------------------------------------------
+
+/// The two-mode crane (a 700 kg hook on 1.5 m of rigging) released at 0.1 rad in force
+/// mode without force, 2 s of a master's RK4 at 1 ms through the FMU's derivatives: the
+/// 13 states every 100 steps; then the profile's time events.
+fn model_exchange(record: &mut String) {
+    use fmi::fmi2::instance::ModelExchange;
+    use overhead_crane::vr;
+    let import = common::import("OverheadCrane");
+    let reals = [
+        (vr::THETA_X_0, 0.1),
+        (vr::THETA_Y_0, -0.05),
+        (vr::M_HOOK, 700.0),
+        (vr::L_RIGGING, 1.5),
+    ];
+    let (mut crane, _) = common::start_me(&import, &reals, &[(vr::MODE, 2)]);
+    for k in 1..=20 {
+        let x = common::rk4(&mut crane, 0.1 * (k - 1) as f64, 0.1 * k as f64, 100);
+        let bits: Vec<String> = x.iter().map(|v| format!("{:016x}", v.to_bits())).collect();
+        writeln!(record, "me OverheadCrane {k} {}", bits.join(" ")).unwrap();
+    }
+    let import = common::import("MotionProfile");
+    let (mut profile, mut flags) = common::start_me(&import, &[], &[]);
+    let mut events = 0;
+    while let Some(t) = flags.next_event_time {
+        writeln!(record, "me MotionProfile event {:016x}", t.to_bits()).unwrap();
+        profile.set_time(t).unwrap();
+        profile.enter_event_mode().unwrap();
+        flags = fmi::EventFlags::default();
+        profile.new_discrete_states(&mut flags).unwrap();
+        profile.enter_continuous_time_mode().unwrap();
+        events += 1;
+    }
+    // Not empty talk: the move's five corners after t = 0.
+    assert_eq!(events, 5);
 }

@@ -168,3 +168,71 @@ impl Version for Fmi3 {
         instance
     }
 }
+
+/// The crane's continuous states (Model Exchange).
+pub const STATES: usize = 13;
+
+/// A Model Exchange instance of `import` with `reals` and `integers` set, through the event iteration at t = 0
+/// and in continuous-time mode; and the flags of that iteration.
+pub fn start_me(
+    import: &Fmi2Import,
+    reals: &[(u32, f64)],
+    integers: &[(u32, i32)],
+) -> (fmi::fmi2::instance::InstanceME, fmi::EventFlags) {
+    use fmi::fmi2::instance::{Common, ModelExchange};
+    let mut instance = import.instantiate_me("rust-me", false, false).unwrap();
+    instance.setup_experiment(None, 0.0, None).unwrap();
+    instance.enter_initialization_mode().unwrap();
+    for &(vr, value) in reals {
+        instance.set_real(&[vr], &[value]).unwrap();
+    }
+    for &(vr, value) in integers {
+        instance.set_integer(&[vr], &[value]).unwrap();
+    }
+    instance.exit_initialization_mode().unwrap();
+    let mut flags = fmi::EventFlags::default();
+    instance.new_discrete_states(&mut flags).unwrap();
+    instance.enter_continuous_time_mode().unwrap();
+    (instance, flags)
+}
+
+/// `d/dt x` at `(t, x)` from the FMU.
+fn derivative(
+    instance: &mut fmi::fmi2::instance::InstanceME,
+    t: f64,
+    x: &[f64; STATES],
+) -> [f64; STATES] {
+    use fmi::fmi2::instance::ModelExchange;
+    instance.set_time(t).unwrap();
+    instance.set_continuous_states(x).unwrap();
+    let mut dx = [0.0; STATES];
+    instance.get_derivatives(&mut dx).unwrap();
+    dx
+}
+
+/// A master's classical RK4 on a Model Exchange crane, from its state at `t0` to `t_end`
+/// in `n` steps: the state then (also set in the instance).
+pub fn rk4(
+    instance: &mut fmi::fmi2::instance::InstanceME,
+    t0: f64,
+    t_end: f64,
+    n: usize,
+) -> [f64; STATES] {
+    use fmi::fmi2::instance::ModelExchange;
+    let mut x = [0.0; STATES];
+    instance.get_continuous_states(&mut x).unwrap();
+    let h = (t_end - t0) / n as f64;
+    let along =
+        |x: &[f64; STATES], k: &[f64; STATES], c: f64| std::array::from_fn(|i| x[i] + c * k[i]);
+    for step in 0..n {
+        let t = t0 + step as f64 * h;
+        let k1 = derivative(instance, t, &x);
+        let k2 = derivative(instance, t + h / 2.0, &along(&x, &k1, h / 2.0));
+        let k3 = derivative(instance, t + h / 2.0, &along(&x, &k2, h / 2.0));
+        let k4 = derivative(instance, t + h, &along(&x, &k3, h));
+        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+    }
+    instance.set_time(t_end).unwrap();
+    instance.set_continuous_states(&x).unwrap();
+    x
+}
