@@ -671,15 +671,16 @@ fn a_failed_step_leaves_the_crane_unchanged() {
 
 #[test]
 fn bad_saved_states_are_refused() {
-    // The vector is [time, 8 state values, step, l_rope]: 11 values; a negative step or a
-    // rope outside [l_min, l_max] = [0.5, 20] m is refused like a non-finite value.
+    // The vector is [time, 8 state values, step, l_rope, the 4 of the swing]: 15 values; a
+    // negative step or a rope outside [l_min, l_max] = [0.5, 20] m is refused like a
+    // non-finite value.
     let mut c = crane(0.1, 0.0, DriveMode::Force, dp(1e-8));
     let good = c.state_vector();
-    assert_eq!(good.len(), 11);
+    assert_eq!(good.len(), 15);
     assert!(matches!(
         c.restore(&good[..10]),
         Err(CraneError::StateLength {
-            expected: 11,
+            expected: 15,
             found: 10
         })
     ));
@@ -690,6 +691,7 @@ fn bad_saved_states_are_refused() {
         (10, 0.4),
         (10, 20.5),
         (10, f64::NAN),
+        (13, f64::INFINITY),
     ];
     for (index, value) in bad_values {
         let mut bad = good.clone();

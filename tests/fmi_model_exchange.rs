@@ -101,8 +101,9 @@ fn model_exchange_and_co_simulation_agree_on_a_two_mode_swing() {
 fn the_profile_announces_each_corner_as_the_next_time_event() {
     // The paper's move, v_max 0.525 m/s, a_max 0.105 m/s^2: ramps of 5 s; y (4 m) brakes
     // from 7.619 s and stops at 12.619 s, x (8 m) brakes from 15.238 s and stops at
-    // 20.238 s. The master jumps from event to event; at each the acceleration
-    // reference is the closed form's right-hand value.
+    // 20.238 s. The master jumps from event to event: the events are those corners (the
+    // values on both sides of each are checked in test_model_exchange.py), and at the end
+    // the girder's reference is its target.
     let import = import("MotionProfile");
     let (mut me, mut flags) = started(&import, &[], &[]);
     let (v, a) = (0.525, 0.105);

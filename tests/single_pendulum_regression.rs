@@ -31,7 +31,13 @@ fn run_hash() -> u64 {
                     l_dot: if (2.0..4.0).contains(&t) { -0.2 } else { 0.0 },
                 });
                 crane.advance(0.01, &inputs).unwrap();
-                for v in crane.state_vector() {
+                // The rope's part: what the vector held before the swing joined it (a
+                // copy of the rope's angles and rates without rigging).
+                let v = crane.state_vector();
+                let (rope, swing) = v.split_at(antisway::crane::STATE_VECTOR_LEN);
+                let s = crane.state();
+                assert_eq!(swing, [s[2], s[3], s[6], s[7]]);
+                for v in rope {
                     for b in v.to_bits().to_le_bytes() {
                         hash ^= u64::from(b);
                         hash = hash.wrapping_mul(0x0100_0000_01b3);

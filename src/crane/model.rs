@@ -15,8 +15,8 @@ use crate::validation::{finite, RangeError};
 mod exchange;
 pub use exchange::{ContinuousState, CONTINUOUS_STATES};
 
-/// Length of [`Crane::state_vector`]: time, the 8 state values, the carried step size,
-/// the rope length (and, with rigging, [`RIGGING_STATE_LEN`] more).
+/// Length of the rope's part of [`Crane::state_vector`]: time, the 8 state values, the
+/// carried step size, the rope length; the swing's [`RIGGING_STATE_LEN`] follow.
 pub const STATE_VECTOR_LEN: usize = 11;
 /// The rigging's part of the state: `[phi_x, phi_y, phi_x', phi_y']`.
 pub const RIGGING_STATE_LEN: usize = 4;
@@ -39,7 +39,9 @@ pub struct Crane {
     step: f64,
     rhs_evaluations: u64,
     /// The hook and rigging below the hoist rope, if any (the two-mode plant), and the
-    /// rigging's angles and rates `[phi_x, phi_y, phi_x', phi_y']`.
+    /// rigging's angles and rates `[phi_x, phi_y, phi_x', phi_y']`. Without rigging the
+    /// swing is the rope's: a copy after every step, or the importer's states in Model
+    /// Exchange (whose derivatives are the rope's).
     rigging: Option<Rigging>,
     swing: [f64; RIGGING_STATE_LEN],
 }
@@ -114,10 +116,7 @@ impl Crane {
     /// The rigging's angles and rates `[phi_x, phi_y, phi_x', phi_y']` (the rope's, where
     /// there is no rigging: the payload hangs on the rope).
     pub fn rigging_swing(&self) -> [f64; RIGGING_STATE_LEN] {
-        match self.rigging {
-            Some(_) => self.swing,
-            None => [self.state[2], self.state[3], self.state[6], self.state[7]],
-        }
+        self.swing
     }
 
     /// The parameters.
@@ -172,6 +171,8 @@ impl Crane {
             None => {
                 let outcome = self.integrator.integrate(rhs, t0, &self.state, h, step)?;
                 self.state = outcome.state;
+                let s = &self.state;
+                self.swing = [s[2], s[3], s[6], s[7]];
                 (outcome.next_step, outcome.rhs_evaluations)
             }
             Some(rigging) => {
@@ -229,7 +230,12 @@ impl Crane {
     pub fn outputs(&self, inputs: &DriveInputs) -> Outputs {
         let rope = Rope::during_step(self.rope, inputs, 0.0);
         match &self.rigging {
-            None => Outputs::evaluate(&self.params, self.mode, &rope, &self.state, &inputs.value),
+            None => Outputs {
+                phi_x: self.swing[0],
+                phi_y: self.swing[1],
+                omega_phi: [self.swing[2], self.swing[3]],
+                ..Outputs::evaluate(&self.params, self.mode, &rope, &self.state, &inputs.value)
+            },
             Some(rigging) => Outputs::two_mode(
                 &self.params,
                 rigging,
@@ -256,7 +262,7 @@ impl Crane {
 
     /// The full dynamic state as `[time, x, y, theta_x, theta_y, x', y', theta_x',
     /// theta_y', step, l_rope]` (`step`: the adaptive integrator's carried step size, 0 for
-    /// none), with rigging followed by `[phi_x, phi_y, phi_x', phi_y']`;
+    /// none) followed by the swing `[phi_x, phi_y, phi_x', phi_y']`;
     /// [`restore`](Self::restore) takes it back and continues bit for bit.
     pub fn state_vector(&self) -> Vec<f64> {
         let mut v = Vec::with_capacity(self.state_vector_len());
@@ -264,20 +270,13 @@ impl Crane {
         v.extend_from_slice(&self.state);
         v.push(self.step);
         v.push(self.rope);
-        if self.rigging.is_some() {
-            v.extend_from_slice(&self.swing);
-        }
+        v.extend_from_slice(&self.swing);
         v
     }
 
     /// The length of [`state_vector`](Self::state_vector).
     pub fn state_vector_len(&self) -> usize {
-        STATE_VECTOR_LEN
-            + if self.rigging.is_some() {
-                RIGGING_STATE_LEN
-            } else {
-                0
-            }
+        STATE_VECTOR_LEN + RIGGING_STATE_LEN
     }
 
     /// Continue from a [`state_vector`](Self::state_vector): every value finite, the step
@@ -308,9 +307,7 @@ impl Crane {
         self.state.copy_from_slice(&values[1..STEP]);
         self.step = values[STEP];
         self.rope = values[ROPE];
-        if self.rigging.is_some() {
-            self.swing.copy_from_slice(&values[STATE_VECTOR_LEN..]);
-        }
+        self.swing.copy_from_slice(&values[STATE_VECTOR_LEN..]);
         Ok(())
     }
 
@@ -432,7 +429,7 @@ mod tests {
             let l = 5.5 + 4.5 * r();
             let mut v = vec![0.0];
             v.extend_from_slice(&s);
-            v.extend_from_slice(&[0.0, l]);
+            v.extend_from_slice(&[0.0, l, s[2], s[3], s[6], s[7]]);
             crane.restore(&v).unwrap();
             let s_dot = crane.derivative(&Rope::during_step(l, &inputs, 0.0), &s, &inputs.value);
             worst = worst.max(balance_residual(

@@ -124,8 +124,14 @@ impl<M: Model> Instance<M> {
         let me = self.exchange(name)?;
         Self::check_count(name, dx.len(), me.states.len(), "derivatives")?;
         self.refresh_unless_error()?;
-        self.model(name)?.derivatives(&self.now.values, dx);
-        Ok(())
+        self.model(name)?
+            .derivatives(&self.now.values, dx)
+            .map_err(|e| {
+                CallError::from(super::model::ModelError {
+                    message: format!("{name}: {}", e.message),
+                    ..e
+                })
+            })
     }
 
     /// fmi2GetEventIndicators (the API function `name`) into `z`.

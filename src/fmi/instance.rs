@@ -64,6 +64,9 @@ pub type CallResult<T = ()> = Result<T, CallError>;
 /// What fmi2GetFMUstate captures: everything that changes during a simulation.
 #[derive(Debug, Clone)]
 pub struct Snapshot<M> {
+    /// The interface type of the instance it belongs to (a state restores only into an
+    /// instance of the same type).
+    interface_type: InterfaceType,
     pub(super) state: State,
     pub(super) time: f64,
     start_time: f64,
@@ -113,13 +116,13 @@ pub struct Instance<M: Model> {
     logger: Logger,
     logging_on: bool,
     guid: String,
-    pub(super) interface_type: InterfaceType,
     pub(super) now: Snapshot<M>,
 }
 
 impl<M: Model> Snapshot<M> {
-    fn start() -> Self {
+    fn start(interface_type: InterfaceType) -> Self {
         Self {
+            interface_type,
             state: State::Instantiated,
             time: 0.0,
             start_time: 0.0,
@@ -143,8 +146,7 @@ impl<M: Model> Instance<M> {
             logger,
             logging_on,
             guid,
-            interface_type,
-            now: Snapshot::start(),
+            now: Snapshot::start(interface_type),
         }
     }
 
@@ -260,12 +262,12 @@ impl<M: Model> Instance<M> {
 
     /// fmi2ExitInitializationMode: build the model from the parameters, checking them;
     /// co-simulation is then ready to step, Model Exchange in event mode.
-    pub fn exit_initialization_mode(&mut self) -> CallResult {
+    pub fn exit_initialization_mode(&mut self, name: &str) -> CallResult {
         self.refresh()?;
-        self.now.state = match self.interface_type {
+        self.now.state = match self.now.interface_type {
             InterfaceType::CoSimulation => State::StepComplete,
             InterfaceType::ModelExchange => {
-                let model = self.model("fmi2ExitInitializationMode")?;
+                let model = self.model(name)?;
                 model.check_model_exchange(&self.now.values)?;
                 State::EventMode
             }
@@ -276,7 +278,7 @@ impl<M: Model> Instance<M> {
     /// Refuse the API function `name`, a function of the `wanted` interface, on an
     /// instance of the other.
     pub fn require(&self, wanted: InterfaceType, name: &str) -> CallResult {
-        if self.interface_type == wanted {
+        if self.now.interface_type == wanted {
             return Ok(());
         }
         let (function, instance) = match wanted {
@@ -304,7 +306,7 @@ impl<M: Model> Instance<M> {
 
     /// fmi2Reset: back to instantiated with the start values.
     pub fn reset(&mut self) -> CallResult {
-        self.now = Snapshot::start();
+        self.now = Snapshot::start(self.now.interface_type);
         self.logger.reset(self.logging_on);
         Ok(())
     }
@@ -570,11 +572,10 @@ impl<M: Model> Instance<M> {
     /// SetFMUstate (the API function `name`): continue from `snapshot`, which must be of
     /// an instance of this interface type.
     pub fn restore(&mut self, name: &str, snapshot: &Snapshot<M>) -> CallResult {
-        if !self.interface_type.states().contains(snapshot.state) {
+        if snapshot.interface_type != self.now.interface_type {
             return Err(CallError::Error(format!(
-                "{name}: the FMU state was taken in {}, a state of the other interface type; this instance is for {:?}",
-                snapshot.state.name(),
-                self.interface_type
+                "{name}: the FMU state is of an instance for {:?}; this instance is for {:?}",
+                snapshot.interface_type, self.now.interface_type
             )));
         }
         self.now = snapshot.clone();
@@ -584,6 +585,9 @@ impl<M: Model> Instance<M> {
     /// fmi2SerializeFMUstate: the bytes of `snapshot`.
     pub fn serialize(&self, snapshot: &Snapshot<M>) -> Vec<u8> {
         let mut w = StateWriter::new();
+        w.u8(u8::from(
+            snapshot.interface_type == InterfaceType::ModelExchange,
+        ));
         w.u8(snapshot.state.code());
         w.f64(snapshot.time);
         w.f64(snapshot.start_time);
@@ -614,15 +618,20 @@ impl<M: Model> Instance<M> {
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, SnapshotError> {
         let payload = snapshot::open(bytes, &self.guid)?;
         let mut r = StateReader::new(payload);
+        let interface_type = match read_bool(&mut r)? {
+            false => InterfaceType::CoSimulation,
+            true => InterfaceType::ModelExchange,
+        };
+        if interface_type != self.now.interface_type {
+            return Err(SnapshotError::Invalid(format!(
+                "it is a state of an instance for {interface_type:?}; this instance is for {:?}",
+                self.now.interface_type
+            )));
+        }
         // fmi2GetFMUstate cannot be called in the fatal state, so no state holds it.
         let state = State::from_code(r.u8()?)
-            .filter(|&s| self.interface_type.states().contains(s))
-            .ok_or_else(|| {
-                SnapshotError::Invalid(format!(
-                    "no instance state of {:?} (a state of the other interface type?)",
-                    self.interface_type
-                ))
-            })?;
+            .filter(|&s| interface_type.states().contains(s))
+            .ok_or_else(|| SnapshotError::Invalid("unknown instance state".into()))?;
         let time = r.f64()?;
         let start_time = r.f64()?;
         let stop_time = Some(r.f64()?).filter(|s| !s.is_nan());
@@ -671,6 +680,7 @@ impl<M: Model> Instance<M> {
         };
         r.finish()?;
         Ok(Snapshot {
+            interface_type,
             state,
             time,
             start_time,
@@ -823,7 +833,7 @@ mod tests {
         let message = profile.deserialize(&bytes).unwrap_err().to_string();
         assert!(message.contains("v_max = -1"), "{message}");
         profile.enter_initialization_mode().unwrap();
-        profile.exit_initialization_mode().unwrap();
+        profile.exit_initialization_mode("test").unwrap();
         let mut snapshot = profile.snapshot();
         snapshot.values.set(vr::V_MAX, Value::Real(-1.0));
         let bytes = profile.serialize(&snapshot);

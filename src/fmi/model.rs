@@ -110,8 +110,11 @@ pub trait Model: Clone + Sized + 'static {
     /// Model Exchange: take the continuous states `x` (finite, checked by the layer).
     fn set_continuous_states(&mut self, _x: &[f64]) {}
 
-    /// Model Exchange: the states' time derivatives at the current time, states and inputs.
-    fn derivatives(&self, _values: &Values, _dx: &mut [f64]) {}
+    /// Model Exchange: the states' time derivatives at the current time, states and inputs,
+    /// or a discard where the equations have none there (the solver may try a smaller step).
+    fn derivatives(&self, _values: &Values, _dx: &mut [f64]) -> Result<(), ModelError> {
+        Ok(())
+    }
 
     /// Model Exchange: handle an event at the current time (fmi2NewDiscreteStates).
     fn update_discrete_states(&mut self, _values: &Values) -> DiscreteUpdate {

@@ -212,12 +212,10 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Statu
 /// # Safety
 /// As for [`c_api::call`].
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
-    status::<M>(
-        c,
-        Function::ExitInitializationMode,
-        "fmi2ExitInitializationMode",
-        |i| i.exit_initialization_mode(),
-    )
+    const NAME: &str = "fmi2ExitInitializationMode";
+    status::<M>(c, Function::ExitInitializationMode, NAME, |i| {
+        i.exit_initialization_mode(NAME)
+    })
 }
 
 /// fmi2Terminate.

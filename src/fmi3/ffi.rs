@@ -258,12 +258,10 @@ pub unsafe fn enter_initialization_mode<M: Model>(
 /// # Safety
 /// As for [`c_api::call`].
 pub unsafe fn exit_initialization_mode<M: Model>(c: fmi3Instance) -> fmi3Status {
-    status::<M>(
-        c,
-        Function::ExitInitializationMode,
-        "fmi3ExitInitializationMode",
-        |i| i.exit_initialization_mode(),
-    )
+    const NAME: &str = "fmi3ExitInitializationMode";
+    status::<M>(c, Function::ExitInitializationMode, NAME, |i| {
+        i.exit_initialization_mode(NAME)
+    })
 }
 
 /// fmi3Terminate.

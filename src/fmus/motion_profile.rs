@@ -135,6 +135,10 @@ pub struct MotionProfile {
     profile: Profile,
     hoist: Hoist,
     time: f64,
+    /// Model Exchange: the next time event, announced but not yet handled. At that instant
+    /// the outputs keep the segment before it until the event is handled (FMI: discrete
+    /// changes happen in event mode). Always `None` in co-simulation.
+    pending: Option<f64>,
 }
 
 /// The profile parameters given by `values` (checked by [`Profile::new`]).
@@ -166,6 +170,7 @@ impl Model for MotionProfile {
             profile: Profile::new(&params(values))?,
             hoist: Hoist::new(&hoist_params(values))?,
             time: start_time,
+            pending: None,
         })
     }
 
@@ -180,21 +185,36 @@ impl Model for MotionProfile {
     fn calculate(&self, values: &mut Values) {
         let [x, y] = self.profile.sample(self.time);
         let rope = self.hoist.sample(self.time);
+        // At an event not yet handled, what jumps there (the accelerations, a rope speed
+        // without blend, done) is the value just before it; positions and velocities are
+        // continuous.
+        let (jumps, [x_before, y_before], rope_before) = match self.pending {
+            Some(event) if instant::same(self.time, event) => {
+                let before = self.time - instant::tolerance(self.time);
+                (true, self.profile.sample(before), self.hoist.sample(before))
+            }
+            _ => (false, [x, y], rope),
+        };
         let outputs = [
-            (vr::L_DOT_REF, rope.velocity),
-            (vr::L_DDOT_REF, rope.acceleration),
+            (vr::L_DOT_REF, rope_before.velocity),
+            (vr::L_DDOT_REF, rope_before.acceleration),
             (vr::X_REF, x.position),
             (vr::Y_REF, y.position),
             (vr::V_X_REF, x.velocity),
             (vr::V_Y_REF, y.velocity),
-            (vr::A_X_REF, x.acceleration),
-            (vr::A_Y_REF, y.acceleration),
+            (vr::A_X_REF, x_before.acceleration),
+            (vr::A_Y_REF, y_before.acceleration),
             (vr::DURATION, self.profile.duration()),
         ];
         for (vr, value) in outputs {
             values.set_real(vr, value);
         }
-        values.set_boolean(vr::DONE, self.profile.is_done(self.time));
+        let done_at = if jumps {
+            self.time - instant::tolerance(self.time)
+        } else {
+            self.time
+        };
+        values.set_boolean(vr::DONE, self.profile.is_done(done_at));
     }
 
     /// The references' derivatives in closed form: a position's are its velocity and
@@ -250,7 +270,8 @@ impl Model for MotionProfile {
         self.time = t;
     }
 
-    /// The next corner of the travel or the hoist after now is a time event.
+    /// The event now is handled (the outputs take their values after it), and the next
+    /// corner of the travel or the hoist after now is the next time event.
     fn update_discrete_states(&mut self, _values: &Values) -> DiscreteUpdate {
         let now = self.time;
         let next_event_time = self
@@ -259,6 +280,7 @@ impl Model for MotionProfile {
             .chain(self.hoist.corners())
             .filter(|&c| c > now && !instant::same(c, now))
             .min_by(f64::total_cmp);
+        self.pending = next_event_time;
         DiscreteUpdate {
             next_event_time,
             terminate: None,
@@ -268,6 +290,7 @@ impl Model for MotionProfile {
     fn save(&self, out: &mut StateWriter) {
         out.f64(self.time);
         out.f64s(&self.profile.extension_state());
+        out.f64(self.pending.unwrap_or(f64::NAN));
     }
 
     fn load(&mut self, input: &mut StateReader<'_>) -> Result<(), SnapshotError> {
@@ -277,10 +300,17 @@ impl Model for MotionProfile {
         }
         let malformed = || SnapshotError::Invalid("malformed cruise extension".into());
         let state: [f64; 4] = input.f64s()?.try_into().map_err(|_| malformed())?;
+        let pending = Some(input.f64()?).filter(|t| !t.is_nan());
+        if pending.is_some_and(|t| !t.is_finite() || t < time) {
+            return Err(SnapshotError::Invalid(format!(
+                "the next time event {pending:?} is not a finite time from {time} on"
+            )));
+        }
         self.profile
             .restore_extension(state)
             .ok_or_else(malformed)?;
         self.time = time;
+        self.pending = pending;
         Ok(())
     }
 }

@@ -616,19 +616,37 @@ impl Model for OverheadCrane {
         }
     }
 
-    fn derivatives(&self, values: &Values, dx: &mut [f64]) {
-        dx.copy_from_slice(&self.crane.continuous_derivative(&drive_inputs(values)));
+    /// A discard where the rope has no length or the equations are singular (a state the
+    /// solver tried past a limit or a singular angle).
+    fn derivatives(&self, values: &Values, dx: &mut [f64]) -> Result<(), ModelError> {
+        let rates = self.crane.continuous_derivative(&drive_inputs(values));
+        let l_rope = self.crane.rope_length();
+        if l_rope.is_nan() || l_rope <= 0.0 || rates.iter().any(|r| !r.is_finite()) {
+            return Err(ModelError::discard(format!(
+                "the crane has no derivatives at this state (l_rope = {l_rope} m, rates {rates:?}): \
+                 the rope must be longer than 0 and the angles within (-90, 90) deg; try a smaller step"
+            )));
+        }
+        dx.copy_from_slice(&rates);
+        Ok(())
     }
 
-    /// At a rope limit with the rope still moving past it, the simulation ends, as a
+    /// At a rope limit with the rope moving past it (its speed, or where that is 0 its
+    /// acceleration, pointing out), or beyond a limit, the simulation ends, as a
     /// co-simulation step past the limit is refused.
     fn update_discrete_states(&mut self, values: &Values) -> DiscreteUpdate {
-        let l_dot = values.real(vr::L_DOT);
+        let rope = drive_inputs(values);
+        let (l_dot, l_ddot) = (rope.value.l_dot, rope.slope.l_dot);
+        let leaving = |margin: f64, outward: f64, outward_rate: f64| {
+            margin < -LIMIT_REACHED
+                || (margin <= LIMIT_REACHED
+                    && (outward > 0.0 || (outward == 0.0 && outward_rate > 0.0)))
+        };
         let [to_min, to_max] = self.crane.rope_limit_margins();
         let p = self.crane.params();
-        let reached = if to_min <= LIMIT_REACHED && l_dot < 0.0 {
+        let reached = if leaving(to_min, -l_dot, -l_ddot) {
             Some(("l_min", p.l_min))
-        } else if to_max <= LIMIT_REACHED && l_dot > 0.0 {
+        } else if leaving(to_max, l_dot, l_ddot) {
             Some(("l_max", p.l_max))
         } else {
             None
@@ -637,8 +655,10 @@ impl Model for OverheadCrane {
             next_event_time: None,
             terminate: reached.map(|(name, limit)| {
                 format!(
-                    "the rope reached {name} = {limit} m at t = {} with l_dot = {l_dot} m/s",
-                    self.crane.time()
+                    "the rope reached {name} = {limit} m at t = {} (l_rope = {} m) with l_dot = \
+                     {l_dot} m/s, l_ddot = {l_ddot} m/s2",
+                    self.crane.time(),
+                    self.crane.rope_length()
                 )
             }),
         }

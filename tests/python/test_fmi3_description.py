@@ -71,12 +71,8 @@ def test_fmi3_and_fmi2_have_the_same_model_structure(name):
     fmi2, fmi3 = descriptions(name)
 
     def structure(md):
-        # The inputs each output depends on (FMI 2.0 also lists the continuous states of
-        # its Model Exchange interface, which FMI 3.0 does not have).
-        outputs = {
-            u.variable.name: sorted(d.name for d in u.dependencies if d.causality == "input")
-            for u in md.outputs
-        }
+        # The inputs and the continuous states each output depends on.
+        outputs = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
         return outputs, sorted(u.variable.name for u in md.initialUnknowns)
 
     outputs2, initial2 = structure(fmi2)

@@ -71,7 +71,9 @@ def test_cvode_runs_the_crane_as_its_own_integrator_does(rigging, version):
     if rigging:
         assert np.ptp(a["phi_x"] - a["theta_x"]) > 1e-3, "the rigging swings on its own"
     else:
-        assert np.array_equal(a["phi_x"], a["theta_x"]), "without rigging phi copies theta"
+        # Without rigging the solver integrates the rigging's states as copies of the
+        # rope's (their derivatives are the rope's): they stay equal to rounding.
+        assert np.abs(a["phi_x"] - a["theta_x"]).max() < 1e-12
 
 
 def test_euler_converges_to_the_crane_at_first_order():
@@ -388,7 +390,10 @@ def test_bad_states_and_times_are_refused_by_name(model):
     with pytest.raises(FMICallException):
         m.slave.setContinuousStates(x, 13)
     assert any("x[8] (l_rope) = NaN is not allowed" in t for _, _, t, _ in m.errors()), m.messages
-    m.slave.reset()
+    # The refused call took none of the states (read in the error state it left).
+    after = (fmi2Real * 13)()
+    m.slave.getContinuousStates(after, 13)
+    assert list(after) == before
     m = running(model)
     with pytest.raises(FMICallException):
         m.slave.getDerivatives((fmi2Real * 12)(), 12)
@@ -397,9 +402,6 @@ def test_bad_states_and_times_are_refused_by_name(model):
     with pytest.raises(FMICallException):
         m.slave.setTime(float("inf"))
     assert any("time = inf is not allowed" in t for _, _, t, _ in m.errors())
-    m = running(model)
-    m.slave.getContinuousStates(x, 13)
-    assert list(x) == before, "a refused call changed nothing"
 
 
 def test_a_co_simulation_state_is_refused_by_a_model_exchange_instance(model, master):
@@ -408,7 +410,7 @@ def test_a_co_simulation_state_is_refused_by_a_model_exchange_instance(model, ma
     m = running(model)
     with pytest.raises(FMICallException):
         m.slave.deSerializeFMUstate(data)
-    assert any("a state of the other interface type" in t for _, _, t, _ in m.errors()), m.messages
+    assert any("a state of an instance for CoSimulation; this instance is for ModelExchange" in t for _, _, t, _ in m.errors()), m.messages
 
 
 @pytest.mark.parametrize("label", ["fmi2GetContinuousStates", "fmi2GetEventIndicators", "fmi2GetDerivatives", "fmi2GetNominalsOfContinuousStates"])
@@ -548,9 +550,9 @@ def invoke3(m, label):
         return f(c, x, 13)
     if label == "fmi3GetEventIndicators":
         return f(c, x, 2)
-    if label == "fmi3GetNumberOfContinuousStates":
+    if label.startswith("fmi3GetNumberOf"):
         status = f(c, byref(n))
-        assert status != OK or n.value == 13
+        assert status != OK or n.value == (13 if "Continuous" in label else 2)
         return status
     if label == "fmi3GetFloat64":
         return f(c, theta, 1, x, 1)
@@ -579,6 +581,7 @@ TABLE_3 = {
     "fmi3GetEventIndicators":                  (Er,  ok,  ok,  ok,  ok,  ok),
     "fmi3GetNominalsOfContinuousStates":       (Er,  ok,  ok,  ok,  ok,  ok),
     "fmi3GetNumberOfContinuousStates":         (ok,  ok,  ok,  ok,  ok,  ok),
+    "fmi3GetNumberOfEventIndicators":          (ok,  ok,  ok,  ok,  ok,  ok),
     "fmi3GetFloat64":                          (Er,  ok,  ok,  ok,  ok,  ok),
     "fmi3Terminate":                           (Er,  Er,  ok,  ok,  Er,  ok),
     "fmi3DoStep":                              (Er,  Er,  Er,  Er,  Er,  Er),
@@ -636,13 +639,93 @@ def test_fmi3_input_shaper_refuses_model_exchange(model3):
     assert any("co-simulation FMU only" in t for t in m.errors()), m.messages
 
 
-def test_an_fmu_state_of_the_other_interface_type_is_refused_by_set_fmu_state(model, master):
-    # fmi2SetFMUstate with a state taken from a co-simulation instance in step complete:
-    # an ME instance has no such state, so it refuses and keeps its own.
-    cs_instance = master("OverheadCrane").start()
+@pytest.mark.parametrize("taken_in", ["instantiated", "step complete", "terminated"])
+def test_an_fmu_state_of_the_other_interface_type_is_refused_by_set_fmu_state(model, master, taken_in):
+    # fmi2SetFMUstate with a state of a co-simulation instance, also one taken in a state
+    # both types have (instantiated, terminated): the state carries its instance's type,
+    # and an ME instance refuses it.
+    cs_instance = master("OverheadCrane").instantiate()
+    if taken_in != "instantiated":
+        cs_instance.slave.setupExperiment(startTime=0.0)
+        cs_instance.slave.enterInitializationMode()
+        cs_instance.slave.exitInitializationMode()
+    if taken_in == "terminated":
+        cs_instance.slave.terminate()
     state = cs_instance.slave.getFMUstate()
     m = running(model)
     with pytest.raises(FMICallException):
         m.slave.setFMUstate(state)
-    assert any("a state of the other interface type; this instance is for ModelExchange" in t for _, _, t, _ in m.errors())
+    assert any("the FMU state is of an instance for CoSimulation; this instance is for ModelExchange" in t for _, _, t, _ in m.errors())
     cs_instance.slave.freeFMUstate(state)
+
+
+def test_at_an_unhandled_time_event_the_profile_keeps_the_values_before_it(model):
+    # FMI: what jumps at a time event changes in event mode, by fmi2NewDiscreteStates. In
+    # continuous-time mode at the end of the ramps (5 s: a_x_ref from 0.105 to 0) and at
+    # the y axis's braking start (7.619 s: a_y_ref from 0 to -0.105) the profile still
+    # shows the values before; after the event iteration, those after. Likewise done at
+    # the end of the move (20.238 s). The continuous references are the same on both sides.
+    m = model("MotionProfile")
+    m.instantiate()
+    m.slave.setupExperiment(startTime=0.0)
+    m.slave.enterInitializationMode()
+    m.slave.exitInitializationMode()
+    info = m.slave.newDiscreteStates()
+    m.slave.enterContinuousTimeMode()
+    v, a = 0.525, 0.105
+    ramp = v / a
+    braking_y = ramp + (4.0 - v * v / a) / v
+    end_x = 2 * ramp + (8.0 - v * v / a) / v
+    jumps = {ramp: ("a_x_ref", 0.105, 0.0), braking_y: ("a_y_ref", 0.0, -0.105)}
+    checked = 0
+    while info[4]:
+        event = info[5]
+        m.slave.setTime(event)
+        continuous = m.real("x_ref", "v_x_ref", "y_ref", "v_y_ref")
+        jump = next((j for t, j in jumps.items() if abs(t - event) < 1e-12), None)
+        if jump:
+            assert m.real(jump[0]) == pytest.approx(jump[1], abs=1e-15), event
+        done_before = m.boolean("done")
+        m.slave.enterEventMode()
+        info = m.slave.newDiscreteStates()
+        if jump:
+            assert m.real(jump[0]) == pytest.approx(jump[2], abs=1e-15), event
+            checked += 1
+        if abs(event - end_x) < 1e-12:
+            assert not done_before and m.boolean("done")
+            checked += 1
+        assert m.real("x_ref", "v_x_ref", "y_ref", "v_y_ref") == continuous
+        m.slave.enterContinuousTimeMode()
+    assert checked == 3
+
+
+def test_the_rope_limit_ends_the_run_also_when_only_the_acceleration_points_out(model):
+    # At l = l_min with l_dot = 0 and l_ddot < 0 the rope is about to pass the limit: the
+    # event iteration ends the simulation (terminateSimulation), as it does beyond a limit.
+    m = running(model, start={"l_min": 2.5})
+    m.slave.enterEventMode()
+    m.set("l_ddot", -0.1)
+    info = m.slave.newDiscreteStates()
+    assert info[1], "terminateSimulation"
+    assert any("the rope reached l_min = 2.5 m" in t and "l_ddot = -0.1" in t for _, _, t, _ in m.messages), m.messages
+    m = running(model, start={"l_min": 2.5})
+    m.slave.enterEventMode()
+    m.set("l_ddot", 0.1)  # pointing back in: no end
+    assert not m.slave.newDiscreteStates()[1]
+
+
+def test_derivatives_at_a_state_without_rope_are_a_discard(model):
+    # A solver's trial state with l_rope <= 0 has no equations of motion: fmi2Discard (the
+    # solver may retry with a smaller step), the message naming l_rope; the instance goes on.
+    m = running(model)
+    x = (fmi2Real * 13)()
+    m.slave.getContinuousStates(x, 13)
+    good = list(x)
+    x[8] = -1.0
+    m.slave.setContinuousStates(x, 13)
+    with pytest.raises(FMICallException) as e:
+        m.slave.getDerivatives((fmi2Real * 13)(), 13)
+    assert e.value.status == 2
+    assert any("l_rope = -1 m" in t for _, _, t, _ in m.messages), m.messages
+    m.slave.setContinuousStates((fmi2Real * 13)(*good), 13)
+    m.slave.getDerivatives((fmi2Real * 13)(), 13)

@@ -131,6 +131,7 @@ def test_only_the_forces_tension_and_energy_have_direct_feedthrough(md):
         u.variable.name: sorted(d.name for d in u.dependencies if d.causality == "input")
         for u in md.outputs
     }
+    assert set(deps) == set(OUTPUTS), "every output is listed"
     assert deps.pop("F_x") == ["a_x", "a_y", "f_x", "l_ddot", "l_dot", "x_ref"]
     assert deps.pop("F_y") == ["a_x", "a_y", "f_y", "l_ddot", "l_dot", "y_ref"]
     assert deps.pop("T_rope") == sorted(INPUTS)
@@ -138,7 +139,8 @@ def test_only_the_forces_tension_and_energy_have_direct_feedthrough(md):
     assert deps.pop("der(l_rope)") == ["l_dot"]
     for name in [n for n in OUTPUTS if n.startswith("der(") and n != "der(l_rope)"]:
         assert deps.pop(name) == sorted(INPUTS), name
-    assert deps == {name: [] for name in deps}
+    # What is left, the state outputs and what follows from the states alone, has none.
+    assert deps == {name: [] for name in OUTPUTS if name in deps}
     assert {u.variable.name for u in md.initialUnknowns} == set(OUTPUTS)
 
 

@@ -11,8 +11,8 @@ pub const CONTINUOUS_STATES: usize = 13;
 
 /// `[x, y, theta_x, theta_y, x', y', theta_x', theta_y', l_rope, phi_x, phi_y, phi_x',
 /// phi_y']`: the carts, the rope angles and their rates, the rope length, and the
-/// rigging's angles and rates. Without rigging the last four copy the rope's angles and
-/// rates (their derivatives are the rope's, so a solver keeps them equal).
+/// rigging's angles and rates. Without rigging the last four follow the rope's (their
+/// derivatives are the rope's, so from equal starts a solver keeps them equal).
 pub type ContinuousState = [f64; CONTINUOUS_STATES];
 
 impl Crane {
@@ -24,13 +24,11 @@ impl Crane {
         ]
     }
 
-    /// Take the continuous state `x` (without rigging, its rigging part is not used).
+    /// Take the continuous state `x`.
     pub fn set_continuous_state(&mut self, x: &ContinuousState) {
         self.state.copy_from_slice(&x[..8]);
         self.rope = x[8];
-        if self.rigging.is_some() {
-            self.swing.copy_from_slice(&x[9..]);
-        }
+        self.swing.copy_from_slice(&x[9..]);
     }
 
     /// Move the crane to time `t` (the state is the importer's).
@@ -135,12 +133,13 @@ mod tests {
     }
 
     #[test]
-    fn the_state_round_trips_and_without_rigging_copies_the_rope_angles() {
+    fn the_state_round_trips_and_without_rigging_starts_as_the_rope_angles() {
         let mut c = crane(None);
         let mut x = c.continuous_state();
         assert_eq!(x[9..], [0.1, -0.05, 0.0, 0.0]);
         x[0] = 3.0;
         x[8] = 4.0;
+        x[9] = 0.5;
         c.set_continuous_state(&x);
         assert_eq!(c.continuous_state(), x);
         let mut rigged = crane(Some(Rigging::new(700.0, 1.5).unwrap()));
