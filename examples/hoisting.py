@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from paper import SHAPER_ITEMS, G, front_door, load, parallel, start, write_rows
+from paper import SHAPER_ITEMS, G, front_door, load, parallel, start, write_study
 
 L_START, L_END = 2.5, 1.9
 HOIST_SPEED = 0.2  # m/s, rope shortening
@@ -207,9 +207,7 @@ def plot(runs, out):
 def report(out):
     """Simulate every case, print and write the table, draw the figure."""
     runs = study()
-    print(write_rows(table(runs), out, "hoisting"))
-    plot(runs, out)
-    print(f"wrote {out / 'hoisting.csv'}, {out / 'hoisting.md'} and {out / 'hoisting.png'}")
+    write_study(table(runs), out, "hoisting", lambda out: plot(runs, out))
 
 
 def main(argv=None):

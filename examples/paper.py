@@ -490,6 +490,14 @@ def write_rows(rows, out, stem):
     return text
 
 
+def write_study(rows, out, stem, draw):
+    """A side study's files: its table (`write_rows`, also printed) and its figure
+    `out/stem.png` (drawn by `draw(out)`)."""
+    print(write_rows(rows, out, stem))
+    draw(out)
+    print(f"wrote {out / f'{stem}.csv'}, {out / f'{stem}.md'} and {out / f'{stem}.png'}")
+
+
 def sensitivity(shaper, ratio):
     """V(omega / omega_n) for zeta = 0 from the shaper's closed-form impulses."""
     a, t = impulses(shaper, 1.0)  # f_n = 1 Hz: the times in periods

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from paper import SHAPER_ITEMS, front_door, load, parallel, start, write_rows
+from paper import SHAPER_ITEMS, front_door, load, parallel, start, write_study
 
 RIGS = {"hook 10 %, rigging 1 m": (700.0, 1.0), "hook 30 %, rigging 2 m": (2100.0, 2.0)}
 KINEMATIC = 3  # OverheadCrane `mode` item
@@ -178,9 +178,7 @@ def plot(runs, out):
 def report(out):
     """Simulate every case, print and write the table, draw the figure."""
     runs = study()
-    print(write_rows(table(runs), out, "two_mode"))
-    plot(runs, out)
-    print(f"wrote {out / 'two_mode.csv'}, {out / 'two_mode.md'} and {out / 'two_mode.png'}")
+    write_study(table(runs), out, "two_mode", lambda out: plot(runs, out))
 
 
 def main(argv=None):

@@ -4,7 +4,7 @@
 //! the one place that turns errors into statuses are the co-simulation instance's.
 
 use super::instance::{uninitialized, CallError, CallResult, Instance, InterfaceType};
-use super::interface::ModelExchange;
+use super::interface::{Kind, ModelExchange, ValueReference};
 use super::model::{DiscreteUpdate, Model};
 use super::state_machine::State;
 
@@ -110,39 +110,68 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2GetContinuousStates (the API function `name`) into `x`.
-    pub fn continuous_states(&mut self, name: &str, x: &mut [f64]) -> CallResult {
-        let me = self.exchange(name)?;
-        Self::check_count(name, x.len(), me.states.len(), "continuous states")?;
+    /// Into `out`, the current values of the Real variables `vrs` (outputs the model keeps
+    /// up to date), `what` of the API function `name`.
+    fn read_reals(
+        &mut self,
+        name: &str,
+        what: &str,
+        out: &mut [f64],
+        vrs: impl ExactSizeIterator<Item = ValueReference>,
+    ) -> CallResult {
+        Self::check_count(name, out.len(), vrs.len(), what)?;
         self.refresh_unless_error()?;
-        self.model(name)?.continuous_states(x);
-        Ok(())
-    }
-
-    /// fmi2GetDerivatives (the API function `name`) into `dx`.
-    pub fn derivatives(&mut self, name: &str, dx: &mut [f64]) -> CallResult {
-        let me = self.exchange(name)?;
-        Self::check_count(name, dx.len(), me.states.len(), "derivatives")?;
-        self.refresh_unless_error()?;
-        self.model(name)?
-            .derivatives(&self.now.values, dx)
-            .map_err(|e| {
-                CallError::from(super::model::ModelError {
-                    message: format!("{name}: {}", e.message),
-                    ..e
-                })
-            })
-    }
-
-    /// fmi2GetEventIndicators (the API function `name`) into `z`.
-    pub fn event_indicators(&mut self, name: &str, z: &mut [f64]) -> CallResult {
-        let me = self.exchange(name)?;
-        Self::check_count(name, z.len(), me.event_indicators.len(), "event indicators")?;
-        self.refresh_unless_error()?;
-        for (slot, &vr) in z.iter_mut().zip(me.event_indicators) {
+        for (slot, vr) in out.iter_mut().zip(vrs) {
             *slot = self.now.values.real(vr);
         }
         Ok(())
+    }
+
+    /// fmi2GetContinuousStates (the API function `name`) into `x`: the state variables.
+    pub fn continuous_states(&mut self, name: &str, x: &mut [f64]) -> CallResult {
+        let me = self.exchange(name)?;
+        let states = me.states.iter().map(|s| s.state);
+        self.read_reals(name, "continuous states", x, states)
+    }
+
+    /// fmi2GetDerivatives (the API function `name`) into `dx`: the derivative variables,
+    /// or a discard where one is not finite (the model has none at this state: the solver
+    /// may try a smaller step).
+    pub fn derivatives(&mut self, name: &str, dx: &mut [f64]) -> CallResult {
+        let me = self.exchange(name)?;
+        let derivatives = me.states.iter().map(|s| s.derivative);
+        self.read_reals(name, "derivatives", dx, derivatives)?;
+        match dx.iter().position(|d| !d.is_finite()) {
+            None => Ok(()),
+            Some(k) => Err(self.no_derivatives(name, me, k)),
+        }
+    }
+
+    /// Why the `k`-th derivative is not finite: the state it was evaluated at.
+    #[cold]
+    fn no_derivatives(&self, name: &str, me: &ModelExchange, k: usize) -> CallError {
+        let variables = M::INTERFACE.variables;
+        let shown = |vr: ValueReference| {
+            let v = &variables[vr as usize];
+            let unit = match v.kind {
+                Kind::Real { unit: Some(u), .. } => format!(" {}", u.name),
+                _ => String::new(),
+            };
+            format!("{} = {}{unit}", v.name, self.now.values.real(vr))
+        };
+        let state: Vec<String> = me.states.iter().map(|s| shown(s.state)).collect();
+        CallError::Discard(format!(
+            "{name}: {} at this state, where the model has no derivatives: {}; try a smaller step",
+            shown(me.states[k].derivative),
+            state.join(", ")
+        ))
+    }
+
+    /// fmi2GetEventIndicators (the API function `name`) into `z`: the indicator variables.
+    pub fn event_indicators(&mut self, name: &str, z: &mut [f64]) -> CallResult {
+        let me = self.exchange(name)?;
+        let indicators = me.event_indicators.iter().copied();
+        self.read_reals(name, "event indicators", z, indicators)
     }
 
     /// fmi2GetNominalsOfContinuousStates (the API function `name`): 1 for every state,

@@ -103,18 +103,12 @@ pub trait Model: Clone + Sized + 'static {
     /// Model Exchange: move the model to time `t` (fmi2SetTime).
     fn set_time(&mut self, _t: f64) {}
 
-    /// Model Exchange: the continuous states, in the order of the interface's
-    /// [`ModelExchange::states`](super::interface::ModelExchange::states).
-    fn continuous_states(&self, _x: &mut [f64]) {}
-
-    /// Model Exchange: take the continuous states `x` (finite, checked by the layer).
+    /// Model Exchange: take the continuous states `x` (finite, checked by the layer), in
+    /// the order of the interface's
+    /// [`ModelExchange::states`](super::interface::ModelExchange::states). The layer reads
+    /// the states and their derivatives back from the variables [`Model::calculate`]
+    /// writes (a non-finite derivative is a discard: no derivatives at that state).
     fn set_continuous_states(&mut self, _x: &[f64]) {}
-
-    /// Model Exchange: the states' time derivatives at the current time, states and inputs,
-    /// or a discard where the equations have none there (the solver may try a smaller step).
-    fn derivatives(&self, _values: &Values, _dx: &mut [f64]) -> Result<(), ModelError> {
-        Ok(())
-    }
 
     /// Model Exchange: handle an event at the current time (fmi2NewDiscreteStates).
     fn update_discrete_states(&mut self, _values: &Values) -> DiscreteUpdate {

@@ -550,6 +550,13 @@ impl Model for OverheadCrane {
     fn calculate(&self, values: &mut Values) {
         let o = self.crane.outputs(&drive_inputs(values));
         let margins = self.crane.rope_limit_margins();
+        // No rope, no equations of motion (a Model Exchange solver's trial state past
+        // l = 0): the accelerations are NaN, which the layer reports as a discard.
+        let accelerations = if o.rope_length > 0.0 {
+            o.accelerations
+        } else {
+            [f64::NAN; 6]
+        };
         let outputs = [
             (vr::X, o.x),
             (vr::Y, o.y),
@@ -574,13 +581,13 @@ impl Model for OverheadCrane {
             (vr::F_MODE2, o.mode_frequencies[1]),
             (vr::OMEGA_PHI_X, o.omega_phi[0]),
             (vr::OMEGA_PHI_Y, o.omega_phi[1]),
-            (vr::DER_V_X, o.accelerations[0]),
-            (vr::DER_V_Y, o.accelerations[1]),
-            (vr::DER_OMEGA_X, o.accelerations[2]),
-            (vr::DER_OMEGA_Y, o.accelerations[3]),
+            (vr::DER_V_X, accelerations[0]),
+            (vr::DER_V_Y, accelerations[1]),
+            (vr::DER_OMEGA_X, accelerations[2]),
+            (vr::DER_OMEGA_Y, accelerations[3]),
             (vr::DER_L_ROPE, values.real(vr::L_DOT)),
-            (vr::DER_OMEGA_PHI_X, o.accelerations[4]),
-            (vr::DER_OMEGA_PHI_Y, o.accelerations[5]),
+            (vr::DER_OMEGA_PHI_X, accelerations[4]),
+            (vr::DER_OMEGA_PHI_Y, accelerations[5]),
             (vr::MARGIN_L_MIN, margins[0]),
             (vr::MARGIN_L_MAX, margins[1]),
         ];
@@ -606,29 +613,10 @@ impl Model for OverheadCrane {
         self.crane.set_time(t);
     }
 
-    fn continuous_states(&self, x: &mut [f64]) {
-        x.copy_from_slice(&self.crane.continuous_state());
-    }
-
     fn set_continuous_states(&mut self, x: &[f64]) {
         if let Ok(x) = x.try_into() {
             self.crane.set_continuous_state(x);
         }
-    }
-
-    /// A discard where the rope has no length or the equations are singular (a state the
-    /// solver tried past a limit or a singular angle).
-    fn derivatives(&self, values: &Values, dx: &mut [f64]) -> Result<(), ModelError> {
-        let rates = self.crane.continuous_derivative(&drive_inputs(values));
-        let l_rope = self.crane.rope_length();
-        if l_rope.is_nan() || l_rope <= 0.0 || rates.iter().any(|r| !r.is_finite()) {
-            return Err(ModelError::discard(format!(
-                "the crane has no derivatives at this state (l_rope = {l_rope} m, rates {rates:?}): \
-                 the rope must be longer than 0 and the angles within (-90, 90) deg; try a smaller step"
-            )));
-        }
-        dx.copy_from_slice(&rates);
-        Ok(())
     }
 
     /// At a rope limit with the rope moving past it (its speed, or where that is 0 its
@@ -683,6 +671,62 @@ mod tests {
 
     fn start() -> Values {
         Values::start(&INTERFACE)
+    }
+
+    /// The values of `vrs` after `calculate`.
+    fn reals(
+        model: &OverheadCrane,
+        values: &mut Values,
+        vrs: impl Iterator<Item = ValueReference>,
+    ) -> Vec<f64> {
+        model.calculate(values);
+        vrs.map(|vr| values.real(vr)).collect()
+    }
+
+    /// The rate of the states the crane's own integrator produces, by Richardson's
+    /// difference of a step of `h` and one of `2h` (`(4 (x(h) - x0) - (x(2h) - x0)) / 2h`,
+    /// exact to O(h^2)), against the derivative variables Model Exchange reads.
+    fn difference_agrees_with_the_derivatives(hook: (f64, f64)) {
+        let mut values = start();
+        for (vr, v) in [
+            (vr::THETA_X_0, 0.1),
+            (vr::THETA_Y_0, -0.05),
+            (vr::M_HOOK, hook.0),
+            (vr::L_RIGGING, hook.1),
+            (vr::X_REF, 1.0),
+            (vr::Y_REF, 0.5),
+            (vr::L_DOT, 0.2),
+            (vr::L_DDOT, -0.05),
+        ] {
+            values.set_real(vr, v);
+        }
+        let me = INTERFACE.model_exchange.unwrap();
+        let states = || me.states.iter().map(|s| s.state);
+        let model = OverheadCrane::initialize(&values, 0.0).unwrap();
+        let start = reals(&model, &mut values, states());
+        let rate = reals(&model, &mut values, me.states.iter().map(|s| s.derivative));
+        // The PD drive's jerk (~2e3 m/s^3) leaves j h^2 / 3 ~ 1e-7 at this step.
+        let h = 1e-5;
+        let mut reached = |step: f64| {
+            let mut m = model.clone();
+            m.do_step(&values, 0.0, step).unwrap();
+            reals(&m, &mut values, states())
+        };
+        let (one, two) = (reached(h), reached(2.0 * h));
+        for k in 0..start.len() {
+            let difference = (4.0 * (one[k] - start[k]) - (two[k] - start[k])) / (2.0 * h);
+            assert!(
+                (difference - rate[k]).abs() <= 1e-6 * (1.0 + rate[k].abs()),
+                "state {k}: difference {difference}, derivative {}",
+                rate[k]
+            );
+        }
+    }
+
+    #[test]
+    fn the_derivatives_are_the_right_hand_side_the_crane_integrates() {
+        difference_agrees_with_the_derivatives((0.0, 0.0));
+        difference_agrees_with_the_derivatives((700.0, 1.5));
     }
 
     #[test]
