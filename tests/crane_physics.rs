@@ -671,16 +671,17 @@ fn a_failed_step_leaves_the_crane_unchanged() {
 
 #[test]
 fn bad_saved_states_are_refused() {
-    // The vector is [time, 8 state values, step, l_rope, the 4 of the swing]: 15 values; a
-    // negative step or a rope outside [l_min, l_max] = [0.5, 20] m is refused like a
-    // non-finite value.
+    // The vector is [time, 8 state values, step, l_rope, the 4 of the swing, the held
+    // inputs' flag and 7 values]: 23 values; a negative step, a rope outside [l_min,
+    // l_max] = [0.5, 20] m or a flag other than 0 or 1 is refused like a non-finite value.
     let mut c = crane(0.1, 0.0, DriveMode::Force, dp(1e-8));
     let good = c.state_vector();
-    assert_eq!(good.len(), 15);
+    assert_eq!(good.len(), 23);
     assert!(matches!(
         c.restore(&good[..10]),
         Err(CraneError::StateLength {
-            expected: 15,
+            expected: 23,
+            ahead: 59,
             found: 10
         })
     ));
@@ -692,6 +693,8 @@ fn bad_saved_states_are_refused() {
         (10, 20.5),
         (10, f64::NAN),
         (13, f64::INFINITY),
+        (15, 0.5),
+        (17, f64::NAN),
     ];
     for (index, value) in bad_values {
         let mut bad = good.clone();
@@ -701,6 +704,26 @@ fn bad_saved_states_are_refused() {
             other => panic!("{other:?}"),
         }
     }
+    assert_eq!(c.state_vector(), good);
+
+    // Two steps with the same held inputs: the second steps past its end, and the vector
+    // carries that step (3 + 7 x 8 values after the 23). A step of length <= 0, or a step
+    // ahead without held inputs (flag 0), is refused.
+    let inputs = DriveInputs::held(InputValues::default());
+    c.advance(0.01, &inputs).unwrap();
+    c.advance(0.01, &inputs).unwrap();
+    let ahead = c.state_vector();
+    assert_eq!((ahead.len(), ahead[15]), (23 + 59, 1.0));
+    for (index, value) in [(15, 0.0), (24, 0.0), (25, -1.0), (30, f64::NAN)] {
+        let mut bad = ahead.clone();
+        bad[index] = value;
+        match c.restore(&bad) {
+            Err(CraneError::StateValue { index: i, .. }) => assert_eq!(i, index),
+            other => panic!("{index}: {other:?}"),
+        }
+    }
+    assert_eq!(c.state_vector(), ahead);
+    c.restore(&good).unwrap();
     assert_eq!(c.state_vector(), good);
 }
 

@@ -34,9 +34,9 @@ fn run_hash() -> u64 {
                 // The rope's part: what the vector held before the swing joined it (a
                 // copy of the rope's angles and rates without rigging).
                 let v = crane.state_vector();
-                let (rope, swing) = v.split_at(antisway::crane::STATE_VECTOR_LEN);
+                let (rope, rest) = v.split_at(antisway::crane::STATE_VECTOR_LEN);
                 let s = crane.state();
-                assert_eq!(swing, [s[2], s[3], s[6], s[7]]);
+                assert_eq!(rest[..4], [s[2], s[3], s[6], s[7]]);
                 for v in rope {
                     for b in v.to_bits().to_le_bytes() {
                         hash ^= u64::from(b);

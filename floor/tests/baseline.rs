@@ -81,6 +81,7 @@ fn a_c_step_equals_a_rust_rk4_step() {
         let mut saved = vec![0.0];
         saved.extend_from_slice(&s);
         saved.extend_from_slice(&[0.0, p.l, s[2], s[3], s[6], s[7]]);
+        saved.resize(rust.state_vector_len(), 0.0); // no held inputs
         rust.restore(&saved).unwrap();
         let drive = DriveInputs::held(InputValues {
             x_ref,

@@ -26,6 +26,8 @@ pub enum CraneError {
     StateLength {
         /// The length a state vector has.
         expected: usize,
+        /// The values a step ahead of the current time adds to it.
+        ahead: usize,
         /// The length that was given.
         found: usize,
     },
@@ -54,9 +56,16 @@ impl fmt::Display for CraneError {
                  take it to {length} m at t = {time} s; the step is refused and the crane keeps \
                  its state: stop hoisting (l_dot = 0) before the rope reaches l_min or l_max"
             ),
-            Self::StateLength { expected, found } => {
-                write!(f, "a crane state has {expected} values, {found} were given")
-            }
+            Self::StateLength {
+                expected,
+                ahead,
+                found,
+            } => write!(
+                f,
+                "a crane state has {expected} values, or {} with the integrator's step ahead; \
+                 {found} were given",
+                expected + ahead
+            ),
             Self::StateValue { index, value } => write!(
                 f,
                 "value {value} at position {index} cannot be part of a crane state"

@@ -13,7 +13,9 @@ use super::state::State;
 use crate::validation::{finite, RangeError};
 
 mod exchange;
+mod lookahead;
 pub use exchange::{ContinuousState, CONTINUOUS_STATES};
+use lookahead::{StepAhead, HELD_VALUES};
 
 /// Length of the rope's part of [`Crane::state_vector`]: time, the 8 state values, the
 /// carried step size, the rope length; the swing's [`RIGGING_STATE_LEN`] follow.
@@ -44,6 +46,10 @@ pub struct Crane {
     /// Exchange (whose derivatives are the rope's).
     rigging: Option<Rigging>,
     swing: [f64; RIGGING_STATE_LEN],
+    /// The inputs of the last step where they were steady (see [`lookahead`]), and the
+    /// integrator's step past the current time taken with them.
+    held: Option<InputValues>,
+    ahead: Option<StepAhead>,
 }
 
 impl Crane {
@@ -72,6 +78,8 @@ impl Crane {
             rhs_evaluations: 0,
             rigging: None,
             swing: [p.theta_x_0, p.theta_y_0, 0.0, 0.0],
+            held: None,
+            ahead: None,
         })
     }
 
@@ -158,10 +166,26 @@ impl Crane {
     /// and slopes), the rope paid out at `l_dot`. A step that would take the rope out of
     /// `[l_min, l_max]` at any instant is refused before it starts. On error nothing
     /// changes, so the last good state is kept.
+    ///
+    /// While the inputs stay the same from step to step, Dormand-Prince steps past the
+    /// end and reads the state there from its dense output ([`lookahead`]); otherwise,
+    /// and with RK4, every step lands on the end.
     pub fn advance(&mut self, h: f64, inputs: &DriveInputs) -> Result<(), CraneError> {
         inputs.validate()?;
-        let (t0, l0) = (self.time, self.rope);
         self.check_rope_limits(h, inputs)?;
+        // A step ahead that fails (past the end, where it was not asked for) leaves the
+        // crane as it was: the step is taken again, landing on the end.
+        if !self.advance_ahead(h, inputs).unwrap_or(false) {
+            self.advance_landing(h, inputs)?;
+            self.ahead = None;
+        }
+        self.held = lookahead::steady(inputs);
+        Ok(())
+    }
+
+    /// [`advance`](Self::advance), landing on the end.
+    fn advance_landing(&mut self, h: f64, inputs: &DriveInputs) -> Result<(), CraneError> {
+        let (t0, l0) = (self.time, self.rope);
         let rhs = |t: f64, s: &State| {
             let dt = t - t0;
             self.derivative(&Rope::during_step(l0, inputs, dt), s, &inputs.at(dt))
@@ -262,29 +286,36 @@ impl Crane {
 
     /// The full dynamic state as `[time, x, y, theta_x, theta_y, x', y', theta_x',
     /// theta_y', step, l_rope]` (`step`: the adaptive integrator's carried step size, 0 for
-    /// none) followed by the swing `[phi_x, phi_y, phi_x', phi_y']`;
+    /// none) followed by the swing `[phi_x, phi_y, phi_x', phi_y']`, the held inputs (a
+    /// flag, 1 where the last step's inputs were steady, and the seven input values) and,
+    /// where the integrator has stepped past the current time, that step
+    /// ([`DenseStep::to_values`](crate::ode::DenseStep::to_values));
     /// [`restore`](Self::restore) takes it back and continues bit for bit.
     pub fn state_vector(&self) -> Vec<f64> {
-        let mut v = Vec::with_capacity(self.state_vector_len());
+        let mut v = Vec::with_capacity(self.state_vector_len() + self.step_ahead_len());
         v.push(self.time);
         v.extend_from_slice(&self.state);
         v.push(self.step);
         v.push(self.rope);
         v.extend_from_slice(&self.swing);
+        self.save_lookahead(&mut v);
         v
     }
 
-    /// The length of [`state_vector`](Self::state_vector).
+    /// The length of [`state_vector`](Self::state_vector) without a step ahead.
     pub fn state_vector_len(&self) -> usize {
-        STATE_VECTOR_LEN + RIGGING_STATE_LEN
+        STATE_VECTOR_LEN + RIGGING_STATE_LEN + HELD_VALUES
     }
 
     /// Continue from a [`state_vector`](Self::state_vector): every value finite, the step
-    /// size >= 0, the rope length in `[l_min, l_max]`. On error nothing changes.
+    /// size >= 0, the rope length in `[l_min, l_max]`, the held-inputs flag 0 or 1 and a
+    /// step ahead only with held inputs. On error nothing changes.
     pub fn restore(&mut self, values: &[f64]) -> Result<(), CraneError> {
-        if values.len() != self.state_vector_len() {
+        let base = self.state_vector_len();
+        if values.len() != base && values.len() != base + self.step_ahead_len() {
             return Err(CraneError::StateLength {
-                expected: self.state_vector_len(),
+                expected: base,
+                ahead: self.step_ahead_len(),
                 found: values.len(),
             });
         }
@@ -303,11 +334,15 @@ impl Crane {
         {
             return Err(CraneError::StateValue { index, value });
         }
+        const HELD: usize = STATE_VECTOR_LEN + RIGGING_STATE_LEN;
+        let (held, ahead) = self.read_lookahead(&values[HELD..], HELD)?;
+        self.held = held;
+        self.ahead = ahead;
         self.time = values[0];
         self.state.copy_from_slice(&values[1..STEP]);
         self.step = values[STEP];
         self.rope = values[ROPE];
-        self.swing.copy_from_slice(&values[STATE_VECTOR_LEN..]);
+        self.swing.copy_from_slice(&values[STATE_VECTOR_LEN..HELD]);
         Ok(())
     }
 
@@ -430,6 +465,7 @@ mod tests {
             let mut v = vec![0.0];
             v.extend_from_slice(&s);
             v.extend_from_slice(&[0.0, l, s[2], s[3], s[6], s[7]]);
+            v.resize(crane.state_vector_len(), 0.0); // no held inputs
             crane.restore(&v).unwrap();
             let s_dot = crane.derivative(&Rope::during_step(l, &inputs, 0.0), &s, &inputs.value);
             worst = worst.max(balance_residual(
@@ -482,6 +518,7 @@ mod tests {
             let mut v = vec![0.0];
             v.extend_from_slice(&[s[0], s[1], s[2], s[3], s[6], s[7], s[8], s[9]]);
             v.extend_from_slice(&[0.0, l, s[4], s[5], s[10], s[11]]);
+            v.resize(crane.state_vector_len(), 0.0); // no held inputs
             crane.restore(&v).unwrap();
             let rope = Rope::during_step(l, &inputs, 0.0);
             let s_dot = crane.two_mode_derivative(&rigging, &rope, &s, &inputs.value);
@@ -525,7 +562,10 @@ mod tests {
         });
         crane.advance(0.5, &inputs).unwrap();
         let saved = crane.state_vector();
-        assert_eq!(saved.len(), STATE_VECTOR_LEN + RIGGING_STATE_LEN);
+        assert_eq!(
+            saved.len(),
+            STATE_VECTOR_LEN + RIGGING_STATE_LEN + HELD_VALUES
+        );
         let mut copy = crane.clone();
         crane.advance(0.5, &inputs).unwrap();
         copy.advance(0.1, &inputs).unwrap();

@@ -1,6 +1,7 @@
 //! Adaptive Dormand-Prince 5(4) with FSAL, scaled error control and an exact landing.
 
 use super::combine::combine;
+use super::dense::DenseStep;
 use super::{all_finite, check_interval, OdeError, Outcome};
 use crate::math;
 use crate::validation::{positive, RangeError};
@@ -129,13 +130,9 @@ impl DormandPrince {
             }
             let last = t + (1.0 + STRETCH) * h_try >= t_end;
             let h_step = if last { t_end - t } else { h_try };
-            for i in 1..7 {
-                k[i] = f(t + C[i] * h_step, &combine(&x, h_step, A[i], &k[..i]));
-            }
+            let (x_new, err) = self.trial(&mut f, t, &x, &mut k, h_step);
             evaluations += 6;
-            let x_new = combine(&x, h_step, A[6], &k[..6]);
-            let err = self.error_norm(&x, &x_new, &combine(&[0.0; N], h_step, &E, &k));
-            if err.is_finite() && err <= 1.0 && all_finite(&x_new) {
+            if accepted(err, &x_new) {
                 let growth = if rejected { 1.0 } else { FAC_MAX };
                 let proposal = h_step * controller_factor(err).min(growth);
                 if last {
@@ -160,12 +157,7 @@ impl DormandPrince {
                 diverged = false;
             } else {
                 diverged = !err.is_finite();
-                let factor = if diverged {
-                    FAC_MIN
-                } else {
-                    controller_factor(err).min(1.0)
-                };
-                h_try = h_step * factor;
+                h_try = h_step * rejection_factor(err);
                 rejected = true;
             }
         }
@@ -173,6 +165,138 @@ impl DormandPrince {
             t,
             max_steps: self.max_steps,
         })
+    }
+
+    /// Integrate `x' = f(t, x)` from `(t0, x0)` with steps of the method's own choosing, at
+    /// most `h_max` each, until one reaches `t_end`, and return that step with its dense
+    /// output (read the state at `t_end` with [`DenseStep::at`]) and the evaluations
+    /// taken. `step` is the step size to try first, as for [`integrate`](Self::integrate).
+    ///
+    /// Unlike `integrate`, no step is cut short to land on `t_end`: for a right-hand side
+    /// that stays the same past `t_end` (inputs held), [`continue_past`](Self::continue_past)
+    /// goes on from the returned step without a fresh first stage.
+    pub fn integrate_past<const N: usize>(
+        &self,
+        mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        t0: f64,
+        x0: &[f64; N],
+        t_end: f64,
+        step: Option<f64>,
+        h_max: f64,
+    ) -> Result<(DenseStep<N>, u64), OdeError> {
+        check_interval(t0, x0, t_end - t0)?;
+        let rate = f(t0, x0);
+        if !all_finite(&rate) {
+            return Err(OdeError::NonFinite { t: t0 });
+        }
+        let (h_try, evaluations) = match step.filter(|s| s.is_finite() && *s > 0.0) {
+            Some(s) => (s, 1),
+            None => (self.initial_step(&mut f, t0, x0, &rate, t_end - t0), 2),
+        };
+        let start = Start {
+            t: t0,
+            x: *x0,
+            rate,
+            h_try,
+        };
+        self.run_past(f, start, t_end, h_max, evaluations)
+    }
+
+    /// [`integrate_past`](Self::integrate_past) from the end of `previous`, a step of the
+    /// same right-hand side: its end state, its end rate as the first stage (first same as
+    /// last) and its proposed step size. A `t_end` inside `previous` costs nothing.
+    pub fn continue_past<const N: usize>(
+        &self,
+        f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        previous: &DenseStep<N>,
+        t_end: f64,
+        h_max: f64,
+    ) -> Result<(DenseStep<N>, u64), OdeError> {
+        if previous.covers(t_end) {
+            return Ok((*previous, 0));
+        }
+        let (x, rate) = previous.end();
+        let t = previous.end_time();
+        check_interval(t, x, t_end - t)?;
+        let start = Start {
+            t,
+            x: *x,
+            rate: *rate,
+            h_try: previous.next_step(),
+        };
+        self.run_past(f, start, t_end, h_max, 0)
+    }
+
+    /// The steps of [`integrate_past`](Self::integrate_past) from `start`.
+    fn run_past<const N: usize>(
+        &self,
+        mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        start: Start<N>,
+        t_end: f64,
+        h_max: f64,
+        mut evaluations: u64,
+    ) -> Result<(DenseStep<N>, u64), OdeError> {
+        let Start {
+            mut t,
+            mut x,
+            rate,
+            mut h_try,
+        } = start;
+        let mut k = [[0.0; N]; 7];
+        k[0] = rate;
+        let h_min = 16.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(t_end - t);
+        let (mut rejected, mut diverged) = (false, false);
+        for _ in 0..self.max_steps {
+            h_try = h_try.min(h_max);
+            if h_try < h_min {
+                return Err(if diverged {
+                    OdeError::NonFinite { t }
+                } else {
+                    OdeError::StepSizeUnderflow { t, h: h_try }
+                });
+            }
+            let (x_new, err) = self.trial(&mut f, t, &x, &mut k, h_try);
+            evaluations += 6;
+            if accepted(err, &x_new) {
+                let growth = if rejected { 1.0 } else { FAC_MAX };
+                let proposal = h_try * controller_factor(err).min(growth);
+                if t + h_try >= t_end {
+                    let dense = DenseStep::new(t, h_try, &x, &x_new, &k, proposal);
+                    return Ok((dense, evaluations));
+                }
+                t += h_try;
+                x = x_new;
+                k[0] = k[6];
+                h_try = proposal;
+                (rejected, diverged) = (false, false);
+            } else {
+                diverged = !err.is_finite();
+                h_try *= rejection_factor(err);
+                rejected = true;
+            }
+        }
+        Err(OdeError::TooManySteps {
+            t,
+            max_steps: self.max_steps,
+        })
+    }
+
+    /// One trial step from `(t, x)` over `h` with `k[0] = f(t, x)`: fills the stages
+    /// `k[1..7]` and returns the fifth-order state and the scaled error norm.
+    fn trial<const N: usize>(
+        &self,
+        f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+        t: f64,
+        x: &[f64; N],
+        k: &mut [[f64; N]; 7],
+        h: f64,
+    ) -> ([f64; N], f64) {
+        for i in 1..7 {
+            k[i] = f(t + C[i] * h, &combine(x, h, A[i], &k[..i]));
+        }
+        let x_new = combine(x, h, A[6], &k[..6]);
+        let err = self.error_norm(x, &x_new, &combine(&[0.0; N], h, &E, k));
+        (x_new, err)
     }
 
     /// RMS of `delta` scaled by `atol + rtol max(|x|, |x_new|)`.
@@ -226,6 +350,29 @@ impl DormandPrince {
     }
 }
 
+/// Where a free run starts: the time, the state, its derivative and the step to try.
+struct Start<const N: usize> {
+    t: f64,
+    x: [f64; N],
+    rate: [f64; N],
+    h_try: f64,
+}
+
+/// Whether a trial step with error norm `err` to `x_new` is accepted.
+fn accepted<const N: usize>(err: f64, x_new: &[f64; N]) -> bool {
+    err.is_finite() && err <= 1.0 && all_finite(x_new)
+}
+
+/// The factor by which a rejected step shrinks: the controller's, at most 1, or
+/// [`FAC_MIN`] where the error was not even finite.
+fn rejection_factor(err: f64) -> f64 {
+    if err.is_finite() {
+        controller_factor(err).min(1.0)
+    } else {
+        FAC_MIN
+    }
+}
+
 /// The elementary controller's factor `SAFETY err^(-1/5)`, clamped to `[FAC_MIN, FAC_MAX]`.
 fn controller_factor(err: f64) -> f64 {
     if err == 0.0 {
@@ -274,6 +421,46 @@ mod tests {
         // Only the first call estimates a step (one extra evaluation); each call starts FSAL
         // afresh (one evaluation) and every step costs six: evaluations = 1 + 10 + 6 n.
         assert_eq!((evals - 11) % 6, 0);
+    }
+
+    #[test]
+    fn a_free_run_continued_in_pieces_is_one_run_bit_for_bit() {
+        // Continuing from each returned step (its end, end rate and proposed step) takes
+        // the very steps one run to the last end takes: the same step covers t = 10, with
+        // the same evaluations in all, whatever the points asked for on the way.
+        let dp = DormandPrince::new(1e-9, 1e-9).unwrap();
+        let (whole, whole_evaluations) = dp
+            .integrate_past(oscillator, 0.0, &[1.0, 0.0], 10.0, None, 1.0)
+            .unwrap();
+        let (mut step, mut evaluations) = dp
+            .integrate_past(oscillator, 0.0, &[1.0, 0.0], 0.01, None, 1.0)
+            .unwrap();
+        let mut inside = 0;
+        for k in 2..=1000 {
+            let (next, n) = dp
+                .continue_past(oscillator, &step, 0.01 * k as f64, 1.0)
+                .unwrap();
+            inside += u64::from(n == 0);
+            (step, evaluations) = (next, evaluations + n);
+        }
+        assert_eq!((step, evaluations), (whole, whole_evaluations));
+        // Most points fall inside a step already taken (steps of ~0.08 s) and cost nothing.
+        assert!(inside > 800, "{inside} of 999 points inside a step");
+        let exact = math::cos(10f64);
+        assert!((step.at(10.0)[0] - exact).abs() < 1e-8);
+    }
+
+    #[test]
+    fn a_free_run_keeps_its_steps_within_h_max() {
+        // x' = 0 allows any step; h_max = 0.5 bounds the step that covers t = 3.
+        let dp = DormandPrince::new(1e-6, 1e-6).unwrap();
+        let (step, evaluations) = dp
+            .integrate_past(|_, _| [0.0], 0.0, &[1.0], 3.0, None, 0.5)
+            .unwrap();
+        assert!(step.covers(3.0) && !step.covers(2.49), "{step:?}");
+        assert_eq!(step.at(3.0), [1.0]);
+        // An initial-step estimate, the first stage, and six per step of at least 6 steps.
+        assert!(evaluations >= 2 + 6 * 6, "{evaluations}");
     }
 
     #[test]

@@ -5,10 +5,12 @@
 //! the right-hand-side evaluations. Neither knows anything about the crane or FMI.
 
 mod combine;
+mod dense;
 mod dopri5;
 mod error;
 mod rk4;
 
+pub use dense::DenseStep;
 pub use dopri5::DormandPrince;
 pub use error::OdeError;
 pub use rk4::Rk4;

@@ -17,6 +17,7 @@ pub type ContinuousState = [f64; CONTINUOUS_STATES];
 impl Crane {
     /// Take the continuous state `x`.
     pub fn set_continuous_state(&mut self, x: &ContinuousState) {
+        self.forget_lookahead();
         self.state.copy_from_slice(&x[..8]);
         self.rope = x[8];
         self.swing.copy_from_slice(&x[9..]);
@@ -24,6 +25,7 @@ impl Crane {
 
     /// Move the crane to time `t` (the state is the importer's).
     pub fn set_time(&mut self, t: f64) {
+        self.forget_lookahead();
         self.time = t;
     }
 

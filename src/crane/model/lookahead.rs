@@ -1,0 +1,321 @@
+//! Steps past the communication point while the inputs stay the same.
+//!
+//! With every input held (no slopes) and the rope at rest, the right-hand side is the
+//! same on both sides of a communication point. Once a step has seen the inputs it saw
+//! on the step before, Dormand-Prince no longer cuts its last step short to land on the
+//! communication point: it takes the step it would have taken, reads the state at the
+//! point from the step's dense output, and keeps the step. The next communication points
+//! that fall inside it cost no evaluation; past it the run goes on from its end, first
+//! same as last. In a swing with constant inputs this takes the crane's own step (about
+//! 50 ms for the PD drive at the default tolerances) instead of the communication step,
+//! at the accuracy the tolerances ask for. As soon as an input changes, the step ahead is
+//! dropped and the crane lands on every communication point again, as before.
+
+use super::Crane;
+use crate::crane::drive::{DriveInputs, InputValues};
+use crate::crane::error::CraneError;
+use crate::crane::rigging::TwoModeState;
+use crate::crane::rope::Rope;
+use crate::crane::solver::Integrator;
+use crate::crane::state::State;
+use crate::ode::{DenseStep, OdeError};
+
+/// The longest step ahead, in communication steps.
+const MAX_STEPS_AHEAD: f64 = 100.0;
+/// Values of the held inputs in the state vector: a flag (1 for held inputs) and the
+/// seven input values.
+pub(super) const HELD_VALUES: usize = 8;
+
+/// The integrator's step ahead of the crane's time, for the plant being integrated.
+// One lives in each crane and is replaced every few steps: boxing the larger variant would
+// allocate where the size costs nothing.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum StepAhead {
+    Pendulum(DenseStep<8>),
+    TwoMode(DenseStep<12>),
+}
+
+/// The input values of `inputs` where the right-hand side stays the same over time: held
+/// (every slope 0) and the rope at rest (`l_dot = 0`).
+pub(super) fn steady(inputs: &DriveInputs) -> Option<InputValues> {
+    let unmoving = inputs.slope == InputValues::default() && inputs.value.l_dot == 0.0;
+    unmoving.then_some(inputs.value)
+}
+
+impl Crane {
+    /// Advance over `h` by stepping past the end, where the inputs qualify: steady, the
+    /// same as on the step before, and the integrator Dormand-Prince. `Ok(false)` where
+    /// they do not; on error nothing changes.
+    pub(super) fn advance_ahead(&mut self, h: f64, inputs: &DriveInputs) -> Result<bool, OdeError> {
+        let (Integrator::DormandPrince(dp), Some(held)) = (self.integrator, steady(inputs)) else {
+            return Ok(false);
+        };
+        if self.held != Some(held) {
+            return Ok(false);
+        }
+        let (t0, t_end, h_max) = (self.time, self.time + h, MAX_STEPS_AHEAD * h);
+        let rope = Rope::fixed(self.rope);
+        let step = Some(self.step).filter(|s| *s > 0.0);
+        let (ahead, evaluations) = match self.rigging {
+            None => {
+                let rhs = |_: f64, s: &State| self.derivative(&rope, s, &held);
+                let (dense, n) = match &self.ahead {
+                    Some(StepAhead::Pendulum(d)) => dp.continue_past(rhs, d, t_end, h_max)?,
+                    _ => dp.integrate_past(rhs, t0, &self.state, t_end, step, h_max)?,
+                };
+                (StepAhead::Pendulum(dense), n)
+            }
+            Some(rigging) => {
+                let rhs =
+                    |_: f64, s: &TwoModeState| self.two_mode_derivative(&rigging, &rope, s, &held);
+                let (dense, n) = match &self.ahead {
+                    Some(StepAhead::TwoMode(d)) => dp.continue_past(rhs, d, t_end, h_max)?,
+                    _ => dp.integrate_past(rhs, t0, &self.two_mode_state(), t_end, step, h_max)?,
+                };
+                (StepAhead::TwoMode(dense), n)
+            }
+        };
+        match &ahead {
+            StepAhead::Pendulum(d) => {
+                self.state = d.at(t_end);
+                let s = &self.state;
+                self.swing = [s[2], s[3], s[6], s[7]];
+                self.step = d.next_step();
+            }
+            StepAhead::TwoMode(d) => {
+                self.set_two_mode_state(&d.at(t_end));
+                self.step = d.next_step();
+            }
+        }
+        self.ahead = Some(ahead);
+        self.time = t_end;
+        self.rhs_evaluations += evaluations;
+        Ok(true)
+    }
+
+    /// Drop the held inputs and the step ahead: the state was set from outside.
+    pub(super) fn forget_lookahead(&mut self) {
+        self.held = None;
+        self.ahead = None;
+    }
+
+    /// Append the held inputs (flag and values) and the step ahead, if any, to a state
+    /// vector.
+    pub(super) fn save_lookahead(&self, out: &mut Vec<f64>) {
+        let held = self.held.unwrap_or_default();
+        out.extend_from_slice(&[
+            f64::from(u8::from(self.held.is_some())),
+            held.x_ref,
+            held.y_ref,
+            held.f_x,
+            held.f_y,
+            held.a_x,
+            held.a_y,
+            held.l_dot,
+        ]);
+        match &self.ahead {
+            Some(StepAhead::Pendulum(d)) => d.to_values(out),
+            Some(StepAhead::TwoMode(d)) => d.to_values(out),
+            None => {}
+        }
+    }
+
+    /// The length of the step ahead's values in a state vector of this crane.
+    pub(super) fn step_ahead_len(&self) -> usize {
+        match self.rigging {
+            None => DenseStep::<8>::VALUES,
+            Some(_) => DenseStep::<12>::VALUES,
+        }
+    }
+
+    /// The held inputs and the step ahead of [`save_lookahead`](Self::save_lookahead)'s
+    /// `values`, which start at position `offset` of the state vector; the position of a
+    /// value that cannot be part of them is the error.
+    pub(super) fn read_lookahead(
+        &self,
+        values: &[f64],
+        offset: usize,
+    ) -> Result<(Option<InputValues>, Option<StepAhead>), CraneError> {
+        let refused = |i: usize| CraneError::StateValue {
+            index: offset + i,
+            value: values[i],
+        };
+        let [flag, x_ref, y_ref, f_x, f_y, a_x, a_y, l_dot] = values[..HELD_VALUES] else {
+            unreachable!("the length was checked")
+        };
+        let held = if flag == 0.0 {
+            None
+        } else if flag == 1.0 {
+            Some(InputValues {
+                x_ref,
+                y_ref,
+                f_x,
+                f_y,
+                a_x,
+                a_y,
+                l_dot,
+            })
+        } else {
+            return Err(refused(0));
+        };
+        let rest = &values[HELD_VALUES..];
+        if rest.is_empty() {
+            return Ok((held, None));
+        }
+        // A step ahead goes with held inputs only.
+        if held.is_none() {
+            return Err(refused(0));
+        }
+        let ahead = match self.rigging {
+            None => DenseStep::from_values(rest).map(StepAhead::Pendulum),
+            Some(_) => DenseStep::from_values(rest).map(StepAhead::TwoMode),
+        };
+        match ahead {
+            Some(a) => Ok((held, Some(a))),
+            // Every value is finite (checked with the whole vector): the step's length or
+            // its proposed successor is not positive.
+            None => Err(refused(HELD_VALUES + if rest[1] > 0.0 { 2 } else { 1 })),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::crane::model::{RIGGING_STATE_LEN, STATE_VECTOR_LEN};
+    use crate::crane::rigging::Rigging;
+    use crate::crane::{CraneParams, DriveMode, Solver};
+
+    const H: f64 = 0.01;
+
+    fn swinging(mode: DriveMode, solver: Solver, rigging: Option<Rigging>) -> Crane {
+        let p = CraneParams {
+            theta_x_0: 0.05,
+            theta_y_0: -0.03,
+            ..CraneParams::default()
+        };
+        let c = Crane::new(p, mode, solver, 0.0).unwrap();
+        match rigging {
+            Some(r) => c.with_rigging(r).unwrap(),
+            None => c,
+        }
+    }
+
+    /// Inputs that hold the carts where they are (`x_ref = y_ref = 0`) while the payload
+    /// swings; with `toggle`, `f_x` (which position and kinematic mode do not read)
+    /// changes every step, so the inputs are never the same twice: the same motion,
+    /// landing on every communication point.
+    fn inputs(k: usize, toggle: bool) -> DriveInputs {
+        DriveInputs::held(InputValues {
+            f_x: if toggle { k as f64 } else { 0.0 },
+            ..InputValues::default()
+        })
+    }
+
+    #[test]
+    fn held_inputs_step_past_the_points_at_the_accuracy_of_landing_on_them() {
+        for rigging in [None, Some(Rigging::new(700.0, 1.0).unwrap())] {
+            let mut ahead = swinging(DriveMode::Position, Solver::default(), rigging);
+            let mut landing = ahead.clone();
+            let mut reference = swinging(
+                DriveMode::Position,
+                Solver::DormandPrince {
+                    rtol: 1e-12,
+                    atol: 1e-14,
+                },
+                rigging,
+            );
+            let (mut worst_ahead, mut worst_landing) = (0.0f64, 0.0f64);
+            for k in 0..3000 {
+                ahead.advance(H, &inputs(k, false)).unwrap();
+                landing.advance(H, &inputs(k, true)).unwrap();
+                reference.advance(H, &inputs(k, true)).unwrap();
+                let r = reference.state();
+                let error =
+                    |c: &Crane| (c.state()[2] - r[2]).abs().max((c.state()[0] - r[0]).abs());
+                worst_ahead = worst_ahead.max(error(&ahead));
+                worst_landing = worst_landing.max(error(&landing));
+            }
+            assert!(ahead.ahead.is_some() && landing.ahead.is_none());
+            // Over 30 s the steps ahead stay within rtol = 1e-8 (rad, m) of a run at
+            // 1e-12: measured 1.1e-10 for the pendulum, 5.1e-9 with the rigging (landing
+            // every 10 ms, with smaller steps: 3e-12 and 6e-10).
+            assert!(
+                worst_ahead < 1e-8,
+                "{rigging:?}: {worst_ahead:e} ({worst_landing:e} landing)"
+            );
+            // Landing costs 7 evaluations per 10 ms step (a fresh first stage and one
+            // step); stepping ahead takes the crane's own steps: at this swing 2.3 times
+            // fewer evaluations for the pendulum, 1.6 with the rigging's faster mode.
+            let ratio = landing.rhs_evaluations() as f64 / ahead.rhs_evaluations() as f64;
+            assert!(ratio > 1.5, "{rigging:?}: ratio {ratio}");
+        }
+    }
+
+    #[test]
+    fn a_changed_input_drops_the_step_ahead_and_lands_as_from_the_state() {
+        let mut c = swinging(DriveMode::Position, Solver::default(), None);
+        for k in 0..50 {
+            c.advance(H, &inputs(k, false)).unwrap();
+        }
+        assert!(c.ahead.is_some());
+        // The same state without the held inputs and the step ahead.
+        let mut fresh = c.clone();
+        let mut v = c.state_vector();
+        v.truncate(c.state_vector_len());
+        v[STATE_VECTOR_LEN + RIGGING_STATE_LEN..].fill(0.0);
+        fresh.restore(&v).unwrap();
+        let changed = DriveInputs::held(InputValues {
+            x_ref: 2.0,
+            ..InputValues::default()
+        });
+        c.advance(H, &changed).unwrap();
+        fresh.advance(H, &changed).unwrap();
+        assert!(c.ahead.is_none());
+        assert_eq!(c.state_vector(), fresh.state_vector());
+    }
+
+    #[test]
+    fn a_saved_step_ahead_continues_bit_for_bit() {
+        for rigging in [None, Some(Rigging::new(700.0, 1.0).unwrap())] {
+            let mut c = swinging(DriveMode::Kinematic, Solver::default(), rigging);
+            for k in 0..20 {
+                c.advance(H, &inputs(k, false)).unwrap();
+            }
+            let saved = c.state_vector();
+            assert_eq!(saved.len(), c.state_vector_len() + c.step_ahead_len());
+            let mut copy = c.clone();
+            copy.advance(0.37, &inputs(0, true)).unwrap();
+            copy.restore(&saved).unwrap();
+            for k in 0..100 {
+                c.advance(H, &inputs(k, false)).unwrap();
+                copy.advance(H, &inputs(k, false)).unwrap();
+            }
+            assert_eq!(copy.state_vector(), c.state_vector());
+        }
+    }
+
+    #[test]
+    fn rk4_hoisting_and_slopes_always_land() {
+        let hoisting = DriveInputs::held(InputValues {
+            l_dot: 0.1,
+            ..InputValues::default()
+        });
+        let mut ramp = DriveInputs::held(InputValues::default());
+        ramp.slope.x_ref = 0.1;
+        let cases = [
+            (Solver::Rk4 { h_int: 1e-3 }, inputs(0, false)),
+            (Solver::default(), hoisting),
+            (Solver::default(), ramp),
+        ];
+        for (solver, drive) in cases {
+            let mut c = swinging(DriveMode::Position, solver, None);
+            for _ in 0..10 {
+                c.advance(H, &drive).unwrap();
+            }
+            assert!(c.ahead.is_none(), "{solver:?} {drive:?}");
+            assert_eq!(c.state_vector().len(), c.state_vector_len());
+        }
+    }
+}
