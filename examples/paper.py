@@ -212,11 +212,18 @@ _DO_STEP = ctypes.PYFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, cty
 _FMI2_CALLS = (("fmi2GetReal", _REAL_IO), ("fmi2SetReal", _REAL_IO), ("fmi2DoStep", _DO_STEP))
 
 
+# Whether record's loop calls the FMI functions by address (`_record_fmi2`); False takes it
+# through fmpy's FMU2Slave methods, as a master written on fmpy's API does (the same calls
+# and numbers, slower; examples/sweep_bench.py measures both).
+DIRECT_CALLS = True
+
+
 def _fmi2_calls(slaves):
     """Per slave (its component, getReal, setReal, doStep) as raw C functions, or None
     where the slaves are not all fmpy FMU2Slaves without a call logger (the FMI 3.0
-    adapter of the tests, an fmiCallLogger): those take the loop through their methods."""
-    if not all(isinstance(s.slave, FMU2Slave) and s.slave.fmiCallLogger is None for s in slaves):
+    adapter of the tests, an fmiCallLogger), or DIRECT_CALLS is off: those take the loop
+    through their methods."""
+    if not DIRECT_CALLS or not all(isinstance(s.slave, FMU2Slave) and s.slave.fmiCallLogger is None for s in slaves):
         return None
     calls = []
     for s in slaves:

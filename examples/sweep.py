@@ -199,25 +199,81 @@ def native_case(case, stop_time):
     }  # fmt: skip
 
 
-def run_native(cases, folder, stop_time):
-    """The rows of `cases` from one run of the native runner over the whole batch."""
+# The native runner of each FMU folder, started once per worker process and fed one case
+# at a time, so that no task pays for its start (about 30 ms: the FMUs' libraries loaded).
+_RUNNERS = {}
+
+
+def _stop_runner(runner):
+    """End a native runner: its input closed, it finishes the case it is on and exits."""
+    try:
+        runner.stdin.close()
+        runner.wait(timeout=RUNNER_TIMEOUT)
+    except (OSError, ValueError):
+        pass
+    except Exception:  # noqa: BLE001 - a runner that does not stop is killed
+        runner.kill()
+
+
+def native_runner(folder):
+    """The native runner for the FMUs in `folder`, started on first use (again if it
+    died) and stopped at exit."""
     import subprocess
 
-    lines = "".join(json.dumps(native_case(c, stop_time)) + "\n" for c in cases)
-    try:
-        done = subprocess.run(
-            [str(folder / RUNNER), str(folder)], input=lines, capture_output=True, text=True,
-            check=False, timeout=RUNNER_TIMEOUT * len(cases),
+    runner = _RUNNERS.get(folder)
+    if runner is None or runner.poll() is not None:
+        log = tempfile.TemporaryFile()  # what it says before it dies
+        runner = subprocess.Popen(
+            [str(folder / RUNNER), str(folder)], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+            stderr=log, text=True, bufsize=1,
         )  # fmt: skip
-    except subprocess.TimeoutExpired:
-        raise SweepError(f"the native runner took over {RUNNER_TIMEOUT} s a case") from None
-    if done.returncode != 0:
-        raise SweepError(f"the native runner failed ({done.returncode}): {done.stderr.strip()}")
+        runner.log = log
+        _RUNNERS[folder] = runner
+        atexit.register(_stop_runner, runner)
+    return runner
+
+
+def ask_runner(runner, case, stop_time):
+    """The native runner's answer to one case (a JSON line each way), or `None` where it
+    died or took over RUNNER_TIMEOUT s."""
+    import select
+
+    try:
+        runner.stdin.write(json.dumps(native_case(case, stop_time)) + "\n")
+        runner.stdin.flush()
+    except OSError:
+        return None
+    # One answer per question: nothing is buffered ahead of the line awaited.
+    ready, _, _ = select.select([runner.stdout], [], [], RUNNER_TIMEOUT)
+    line = runner.stdout.readline() if ready else ""
+    return json.loads(line) if line else None
+
+
+def run_native(cases, folder, stop_time):
+    """The rows of `cases` from the worker's native runner, one case after the other."""
+    import subprocess
+
     by_id = {c["case_id"]: c for c in cases}
-    outcomes = [json.loads(line) for line in done.stdout.splitlines()]
-    if sorted(o["case_id"] for o in outcomes) != sorted(by_id):
-        said = "; ".join(o["error"] for o in outcomes if o["case_id"] not in by_id)
-        raise SweepError(f"the native runner did not answer every case of its batch: {said}")
+    outcomes = []
+    for case in cases:
+        runner = native_runner(folder)
+        outcome = ask_runner(runner, case, stop_time)
+        if outcome is None:
+            _RUNNERS.pop(folder, None)
+            try:  # a runner that closed its output is exiting: its status
+                runner.wait(timeout=5)
+            except subprocess.TimeoutExpired:
+                pass
+            why = f"took over {RUNNER_TIMEOUT} s" if runner.poll() is None else f"exited ({runner.returncode})"
+            runner.kill()
+            runner.wait()
+            runner.log.seek(0)
+            said = runner.log.read().decode(errors="replace").strip() or "no message"
+            raise SweepError(f"the native runner {why} on case {case['case_id']}: {said}")
+        outcomes.append(outcome)
+    if [o["case_id"] for o in outcomes] != [c["case_id"] for c in cases]:
+        said = "; ".join(o["error"] or "" for o in outcomes if o["case_id"] not in by_id)
+        raise SweepError(f"the native runner answered other cases than it was asked: {said}")
     rows = []
     for outcome in outcomes:
         case = by_id[outcome["case_id"]]

@@ -1,6 +1,8 @@
 """Throughput of the sweep, measured side by side in one run: cases per second of one
-worker with the fmpy master and with the native runner (sweep-runner) on the same cases,
-and of whole sweeps with 1 and 2 local workers (native runner), with the scaling ratio.
+worker for each drive, with the fmpy master written on fmpy's API (FMU2Slave getReal,
+setReal, doStep), with the study's fmpy master (paper.record: the same calls by address)
+and with the native runner (sweep-runner), on the same cases; then whole sweeps with 1
+and 2 local workers (native runner), with the scaling ratio.
 
     scripts/sweep-bench [--cases N]
 """
@@ -13,26 +15,38 @@ import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
+import paper  # noqa: E402
 import sweep  # noqa: E402
 
+DRIVES = ("PD", "kinematic")
+# Per worker: (label, runner, whether paper.record calls the FMI functions by address).
+MASTERS = (("fmpy API", "fmpy", False), ("fmpy study", "fmpy", True), ("native", "native", True))
 
-def grid(cases, folder):
-    """A definition of `cases` cases: rope lengths over the operating range, ZV and EI."""
+
+def grid(cases, folder, drives=DRIVES):
+    """A definition of `cases` cases per drive: rope lengths over the operating range, ZV
+    and EI."""
     path = pathlib.Path(folder) / "bench.toml"
-    path.write_text(f'name = "bench"\n[axes]\nl = {{from = 1.5, to = 3.5, steps = {max(1, cases // 2)}}}\nshaper = ["ZV", "EI"]\n')
+    axes = f'l = {{from = 1.5, to = 3.5, steps = {max(1, cases // 2)}}}\nshaper = ["ZV", "EI"]\n'
+    drive = ", ".join(f'"{d}"' for d in drives)
+    path.write_text(f'name = "bench"\n[axes]\n{axes}drive = [{drive}]\n')
     return path
 
 
-def per_worker(cases, folder):
-    """Cases/s of run_batch in this process, for each runner, on the same cases."""
-    _, stop_time, todo = sweep.read_definition(grid(cases, folder))
+def per_worker(cases, folder, drive):
+    """Cases/s of run_batch in this process for each master, on the same cases."""
+    _, stop_time, todo = sweep.read_definition(grid(cases, folder, [drive]))
     rates = {}
-    for runner in ("fmpy", "native"):
+    for label, runner, direct in MASTERS:
         shipped = sweep.shipment(runner)
-        sweep.run_batch(todo[:1], shipped, stop_time)  # warm up: the folder, the imports
-        start = time.perf_counter()
-        sweep.run_batch(todo, shipped, stop_time)
-        rates[runner] = len(todo) / (time.perf_counter() - start)
+        paper.DIRECT_CALLS = direct
+        try:
+            sweep.run_batch(todo[:1], shipped, stop_time)  # warm up: the folder, the imports
+            start = time.perf_counter()
+            sweep.run_batch(todo, shipped, stop_time)
+            rates[label] = len(todo) / (time.perf_counter() - start)
+        finally:
+            paper.DIRECT_CALLS = True
     return rates
 
 
@@ -42,7 +56,7 @@ def scaling(cases, folder):
     for workers in (1, 2):
         out = pathlib.Path(folder) / f"out-{workers}"
         start = time.perf_counter()
-        sweep.sweep(grid(cases, folder), out, workers=workers, batch=4, progress=False, runner="native")
+        sweep.sweep(grid(cases // 2, folder), out, workers=workers, batch=4, progress=False, runner="native")
         rates[workers] = cases / (time.perf_counter() - start)
     return rates
 
@@ -52,12 +66,15 @@ def main(argv=None):
     parser.add_argument("--cases", type=int, default=16, help="cases per measurement (default 16)")
     args = parser.parse_args(argv)
     with tempfile.TemporaryDirectory() as folder:
-        rates = per_worker(args.cases, folder)
-        print(f"one worker, {args.cases} cases: fmpy master {rates['fmpy']:.2f} cases/s, "
-              f"native runner {rates['native']:.2f} cases/s, ratio {rates['native'] / rates['fmpy']:.1f}")
+        print(f"one worker, {args.cases} cases per drive, cases/s:")
+        print(f"{'drive':<10} {'fmpy API':>9} {'fmpy study':>11} {'native':>8}   native / API   native / study")
+        for drive in DRIVES:
+            r = per_worker(args.cases, folder, drive)
+            print(f"{drive:<10} {r['fmpy API']:9.2f} {r['fmpy study']:11.2f} {r['native']:8.2f}   "
+                  f"{r['native'] / r['fmpy API']:12.1f}   {r['native'] / r['fmpy study']:14.1f}")
         big = 8 * args.cases
         local = scaling(big, folder)
-        print(f"local cluster, native runner, {big} cases: 1 worker {local[1]:.2f} cases/s, "
+        print(f"local cluster, native runner, {big} cases (both drives): 1 worker {local[1]:.2f} cases/s, "
               f"2 workers {local[2]:.2f} cases/s, scaling {local[2] / local[1]:.2f}")
     return 0
 

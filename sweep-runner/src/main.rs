@@ -9,7 +9,9 @@
 //!
 //! Each input line is one case (JSON, the fields of [`Case`]); each output line its
 //! [`Outcome`]: per axis the residual, the largest swing and the move time, or the FMU's
-//! error messages where it refused a parameter or a step.
+//! error messages where it refused a parameter or a step. Each answer is written (and
+//! flushed) as soon as its case is done, so one runner serves a sweep worker's tasks one
+//! case at a time until its input closes (examples/sweep.py, `native_runner`).
 
 use antisway::fmus::input_shaper::vr as s;
 use antisway::fmus::motion_profile::vr as p;
@@ -325,5 +327,6 @@ fn main() {
         };
         serde_json::to_writer(&mut out, &outcome).expect("stdout is writable");
         writeln!(out).expect("stdout is writable");
+        out.flush().expect("stdout is writable");
     }
 }

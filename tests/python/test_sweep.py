@@ -196,6 +196,35 @@ def test_the_native_runner_gives_the_fmpy_masters_rows(tmp_path):
     assert sum(1 for r in a.values() if r["error"]) == 2 * 16  # m = -5 (12) and l = 30 (4 more)
 
 
+def test_a_worker_keeps_its_native_runner_and_restarts_it_when_it_died(tmp_path):
+    """One native runner process per worker answers batch after batch; one that died
+    (killed between two tasks) is started again and the batch gives the same rows, and
+    one that dies on a case is a SweepError that names the case."""
+    _, stop_time, todo = sweep.read_definition(definition(tmp_path))
+    shipped = sweep.shipment("native")
+    first = sweep.run_batch(todo[:2], shipped, stop_time)
+    folder = sweep.fmu_folder(shipped)
+    runner = sweep._RUNNERS[folder]
+    assert sweep.run_batch(todo[:2], shipped, stop_time) == first
+    assert sweep._RUNNERS[folder] is runner  # the same process
+    runner.kill()
+    runner.wait()
+    assert sweep.run_batch(todo[:2], shipped, stop_time) == first
+    assert sweep._RUNNERS[folder] is not runner
+    # A runner that dies on a case, without an answer (here a stand-in that reads the
+    # case and exits with status 3), stops the batch.
+    sweep._stop_runner(sweep._RUNNERS[folder])
+    dying = subprocess.Popen(
+        [sys.executable, "-c", "import sys; sys.stdin.readline(); sys.exit(3)"],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, bufsize=1,
+    )  # fmt: skip
+    dying.log = (tmp_path / "log").open("w+b")
+    sweep._RUNNERS[folder] = dying
+    with pytest.raises(sweep.SweepError, match=f"native runner exited \\(3\\) on case {todo[0]['case_id']}"):
+        sweep.run_batch(todo[:1], shipped, stop_time)
+    assert folder not in sweep._RUNNERS
+
+
 def test_an_unknown_runner_is_refused(tmp_path):
     with pytest.raises(sweep.SweepError, match="unknown runner 'c'"):
         sweep.sweep(definition(tmp_path), tmp_path / "out", runner="c")
