@@ -18,7 +18,7 @@ use crate::crane::rigging::TwoModeState;
 use crate::crane::rope::Rope;
 use crate::crane::solver::Integrator;
 use crate::crane::state::State;
-use crate::ode::{DenseStep, OdeError};
+use crate::ode::{DenseStep, DormandPrince, OdeError};
 
 /// The longest step ahead, in communication steps.
 const MAX_STEPS_AHEAD: f64 = 100.0;
@@ -34,6 +34,16 @@ pub(super) const HELD_VALUES: usize = 8;
 pub(super) enum StepAhead {
     Pendulum(DenseStep<8>),
     TwoMode(DenseStep<12>),
+}
+
+impl StepAhead {
+    /// Whether `t` lies in the step.
+    fn covers(&self, t: f64) -> bool {
+        match self {
+            Self::Pendulum(d) => d.covers(t),
+            Self::TwoMode(d) => d.covers(t),
+        }
+    }
 }
 
 /// The input values of `inputs` where the right-hand side stays the same over time: held
@@ -54,44 +64,62 @@ impl Crane {
         if self.held != Some(held) {
             return Ok(false);
         }
-        let (t0, t_end, h_max) = (self.time, self.time + h, MAX_STEPS_AHEAD * h);
-        let rope = Rope::fixed(self.rope);
-        let step = Some(self.step).filter(|s| *s > 0.0);
-        let (ahead, evaluations) = match self.rigging {
-            None => {
-                let rhs = |_: f64, s: &State| self.derivative(&rope, s, &held);
-                let (dense, n) = match &self.ahead {
-                    Some(StepAhead::Pendulum(d)) => dp.continue_past(rhs, d, t_end, h_max)?,
-                    _ => dp.integrate_past(rhs, t0, &self.state, t_end, step, h_max)?,
-                };
-                (StepAhead::Pendulum(dense), n)
-            }
-            Some(rigging) => {
-                let rhs =
-                    |_: f64, s: &TwoModeState| self.two_mode_derivative(&rigging, &rope, s, &held);
-                let (dense, n) = match &self.ahead {
-                    Some(StepAhead::TwoMode(d)) => dp.continue_past(rhs, d, t_end, h_max)?,
-                    _ => dp.integrate_past(rhs, t0, &self.two_mode_state(), t_end, step, h_max)?,
-                };
-                (StepAhead::TwoMode(dense), n)
-            }
-        };
-        match &ahead {
-            StepAhead::Pendulum(d) => {
+        let t_end = self.time + h;
+        // A point inside the step ahead is read from it; past it, the run goes on.
+        if !self.ahead.as_ref().is_some_and(|a| a.covers(t_end)) {
+            let (ahead, evaluations) = self.step_past(dp, &held, t_end, MAX_STEPS_AHEAD * h)?;
+            self.ahead = Some(ahead);
+            self.rhs_evaluations += evaluations;
+        }
+        match &self.ahead {
+            Some(StepAhead::Pendulum(d)) => {
                 self.state = d.at(t_end);
                 let s = &self.state;
                 self.swing = [s[2], s[3], s[6], s[7]];
                 self.step = d.next_step();
             }
-            StepAhead::TwoMode(d) => {
-                self.set_two_mode_state(&d.at(t_end));
-                self.step = d.next_step();
+            Some(StepAhead::TwoMode(d)) => {
+                let (state, next_step) = (d.at(t_end), d.next_step());
+                self.set_two_mode_state(&state);
+                self.step = next_step;
             }
+            None => {}
         }
-        self.ahead = Some(ahead);
         self.time = t_end;
-        self.rhs_evaluations += evaluations;
         Ok(true)
+    }
+
+    /// The step that covers `t_end` under the `held` inputs, continuing the step ahead
+    /// where there is one, else from the current state, and the evaluations it took.
+    fn step_past(
+        &self,
+        dp: DormandPrince,
+        held: &InputValues,
+        t_end: f64,
+        h_max: f64,
+    ) -> Result<(StepAhead, u64), OdeError> {
+        let rope = Rope::fixed(self.rope);
+        let step = Some(self.step).filter(|s| *s > 0.0);
+        Ok(match self.rigging {
+            None => {
+                let rhs = |_: f64, s: &State| self.derivative(&rope, s, held);
+                let (dense, n) = match &self.ahead {
+                    Some(StepAhead::Pendulum(d)) => dp.continue_past(rhs, d, t_end, h_max)?,
+                    _ => dp.integrate_past(rhs, self.time, &self.state, t_end, step, h_max)?,
+                };
+                (StepAhead::Pendulum(dense), n)
+            }
+            Some(rigging) => {
+                let rhs =
+                    |_: f64, s: &TwoModeState| self.two_mode_derivative(&rigging, &rope, s, held);
+                let start = self.two_mode_state();
+                let (dense, n) = match &self.ahead {
+                    Some(StepAhead::TwoMode(d)) => dp.continue_past(rhs, d, t_end, h_max)?,
+                    _ => dp.integrate_past(rhs, self.time, &start, t_end, step, h_max)?,
+                };
+                (StepAhead::TwoMode(dense), n)
+            }
+        })
     }
 
     /// Drop the held inputs and the step ahead: the state was set from outside.
