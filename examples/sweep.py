@@ -29,6 +29,7 @@ import pathlib
 import shutil
 import sys
 import tempfile
+import threading
 import tomllib
 
 import numpy as np
@@ -199,8 +200,9 @@ def native_case(case, stop_time):
     }  # fmt: skip
 
 
-# The native runner of each FMU folder, started once per worker process and fed one case
-# at a time, so that no task pays for its start (about 30 ms: the FMUs' libraries loaded).
+# The native runner of each FMU folder and thread, started once per worker thread and fed
+# one case at a time, so that no task pays for its start (about 30 ms: the FMUs' libraries
+# loaded); a dask worker with several threads runs one runner per thread.
 _RUNNERS = {}
 
 
@@ -216,11 +218,12 @@ def _stop_runner(runner):
 
 
 def native_runner(folder):
-    """The native runner for the FMUs in `folder`, started on first use (again if it
-    died) and stopped at exit."""
+    """This thread's native runner for the FMUs in `folder`, started on first use (again
+    if it died) and stopped at exit."""
     import subprocess
 
-    runner = _RUNNERS.get(folder)
+    key = (folder, threading.get_ident())
+    runner = _RUNNERS.get(key)
     if runner is None or runner.poll() is not None:
         log = tempfile.TemporaryFile()  # what it says before it dies
         runner = subprocess.Popen(
@@ -228,7 +231,7 @@ def native_runner(folder):
             stderr=log, text=True, bufsize=1,
         )  # fmt: skip
         runner.log = log
-        _RUNNERS[folder] = runner
+        _RUNNERS[key] = runner
         atexit.register(_stop_runner, runner)
     return runner
 
@@ -236,17 +239,21 @@ def native_runner(folder):
 def ask_runner(runner, case, stop_time):
     """The native runner's answer to one case (a JSON line each way), or `None` where it
     died or took over RUNNER_TIMEOUT s."""
-    import select
+    import selectors
 
     try:
         runner.stdin.write(json.dumps(native_case(case, stop_time)) + "\n")
         runner.stdin.flush()
     except OSError:
         return None
-    # One answer per question: nothing is buffered ahead of the line awaited.
-    ready, _, _ = select.select([runner.stdout], [], [], RUNNER_TIMEOUT)
-    line = runner.stdout.readline() if ready else ""
-    return json.loads(line) if line else None
+    # One answer per question, written whole: nothing is buffered ahead of the line awaited.
+    with selectors.DefaultSelector() as selector:
+        selector.register(runner.stdout, selectors.EVENT_READ)
+        line = runner.stdout.readline() if selector.select(RUNNER_TIMEOUT) else ""
+    try:
+        return json.loads(line) if line else None
+    except json.JSONDecodeError:
+        return None
 
 
 def run_native(cases, folder, stop_time):
@@ -259,7 +266,7 @@ def run_native(cases, folder, stop_time):
         runner = native_runner(folder)
         outcome = ask_runner(runner, case, stop_time)
         if outcome is None:
-            _RUNNERS.pop(folder, None)
+            _RUNNERS.pop((folder, threading.get_ident()), None)
             try:  # a runner that closed its output is exiting: its status
                 runner.wait(timeout=5)
             except subprocess.TimeoutExpired:

@@ -631,10 +631,15 @@ fn bad_parameters_are_refused_by_name() {
 #[test]
 fn a_failed_step_leaves_the_crane_unchanged() {
     // A force of 1e300 N overflows the rope rates within the first step: the integrator
-    // reports a non-finite state and the crane keeps its last good state and time.
+    // reports a non-finite state and the crane keeps its last good state and time. (Two
+    // steps with the same inputs first: Dormand-Prince then has a step ahead, which no
+    // refused step may use or change.)
     for solver in [dp(1e-8), Solver::Rk4 { h_int: 1e-3 }] {
         let mut c = crane(0.2, -0.1, DriveMode::Force, solver);
         c.advance(0.1, &DriveInputs::default()).unwrap();
+        c.advance(0.01, &DriveInputs::default()).unwrap();
+        let ahead = c.state_vector().len() > c.state_vector_len();
+        assert_eq!(ahead, solver == dp(1e-8), "{solver:?}");
         let before = c.clone();
         let huge = DriveInputs::held(InputValues {
             f_x: 1e300,
@@ -653,7 +658,7 @@ fn a_failed_step_leaves_the_crane_unchanged() {
             Err(CraneError::Input(e)) => assert_eq!(e.name, "x_ref"),
             other => panic!("{other:?}"),
         }
-        for h in [0.0, -0.1, f64::NAN] {
+        for h in [0.0, -0.001, -0.1, f64::NAN, f64::INFINITY] {
             let err = c.advance(h, &DriveInputs::default()).unwrap_err();
             assert!(matches!(
                 err,
@@ -707,18 +712,30 @@ fn bad_saved_states_are_refused() {
     assert_eq!(c.state_vector(), good);
 
     // Two steps with the same held inputs: the second steps past its end, and the vector
-    // carries that step (3 + 7 x 8 values after the 23). A step of length <= 0, or a step
-    // ahead without held inputs (flag 0), is refused.
+    // carries that step (3 + 7 x 8 values after the 23: t0, h, next step, ...). Refused: a
+    // step of length <= 0, a step ahead without held inputs (flag 0), held inputs with
+    // the rope moving (l_dot at 22), and a step that does not hold the saved state (moved
+    // in time, or the state changed in its last bit: refused at the step's t0, 23).
     let inputs = DriveInputs::held(InputValues::default());
     c.advance(0.01, &inputs).unwrap();
     c.advance(0.01, &inputs).unwrap();
     let ahead = c.state_vector();
     assert_eq!((ahead.len(), ahead[15]), (23 + 59, 1.0));
-    for (index, value) in [(15, 0.0), (24, 0.0), (25, -1.0), (30, f64::NAN)] {
+    let nudged = f64::from_bits(ahead[3].to_bits() + 1);
+    let refusals = [
+        (15, 0.0, 15),
+        (24, 0.0, 24),
+        (25, -1.0, 25),
+        (30, f64::NAN, 30),
+        (22, 0.1, 22),
+        (23, ahead[23] - 100.0, 23),
+        (3, nudged, 23),
+    ];
+    for (index, value, refused_at) in refusals {
         let mut bad = ahead.clone();
         bad[index] = value;
         match c.restore(&bad) {
-            Err(CraneError::StateValue { index: i, .. }) => assert_eq!(i, index),
+            Err(CraneError::StateValue { index: i, .. }) => assert_eq!(i, refused_at),
             other => panic!("{index}: {other:?}"),
         }
     }

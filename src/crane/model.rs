@@ -10,12 +10,13 @@ use super::rigging::{self, Rigging, TwoModeEquations, TwoModeState};
 use super::rope::Rope;
 use super::solver::{Integrator, Solver};
 use super::state::State;
+use crate::ode::OdeError;
 use crate::validation::{finite, RangeError};
 
 mod exchange;
 mod lookahead;
 pub use exchange::{ContinuousState, CONTINUOUS_STATES};
-use lookahead::{StepAhead, HELD_VALUES};
+use lookahead::{Saved, StepAhead, HELD_VALUES};
 
 /// Length of the rope's part of [`Crane::state_vector`]: time, the 8 state values, the
 /// carried step size, the rope length; the swing's [`RIGGING_STATE_LEN`] follow.
@@ -171,6 +172,9 @@ impl Crane {
     /// end and reads the state there from its dense output ([`lookahead`]); otherwise,
     /// and with RK4, every step lands on the end.
     pub fn advance(&mut self, h: f64, inputs: &DriveInputs) -> Result<(), CraneError> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(OdeError::InvalidInterval { t: self.time, h }.into());
+        }
         inputs.validate()?;
         self.check_rope_limits(h, inputs)?;
         // A step ahead that fails (past the end, where it was not asked for) leaves the
@@ -220,10 +224,7 @@ impl Crane {
 
     /// The two-mode state `[x, y, theta, phi, rates]` from the rope's state and the swing.
     fn two_mode_state(&self) -> TwoModeState {
-        let (s, w) = (&self.state, &self.swing);
-        [
-            s[0], s[1], s[2], s[3], w[0], w[1], s[4], s[5], s[6], s[7], w[2], w[3],
-        ]
+        two_mode_of(&self.state, &self.swing)
     }
 
     /// Split a two-mode state into the rope's state and the swing.
@@ -335,7 +336,12 @@ impl Crane {
             return Err(CraneError::StateValue { index, value });
         }
         const HELD: usize = STATE_VECTOR_LEN + RIGGING_STATE_LEN;
-        let (held, ahead) = self.read_lookahead(&values[HELD..], HELD)?;
+        let saved = Saved {
+            time: values[0],
+            state: std::array::from_fn(|i| values[1 + i]),
+            swing: std::array::from_fn(|i| values[STATE_VECTOR_LEN + i]),
+        };
+        let (held, ahead) = self.read_lookahead(&values[HELD..], HELD, &saved)?;
         self.held = held;
         self.ahead = ahead;
         self.time = values[0];
@@ -371,6 +377,13 @@ impl Crane {
             accelerations(&self.params, self.mode, &eom, s, u).map_or([f64::NAN; 4], |a| a.q_dd);
         [s[4], s[5], s[6], s[7], q_dd[0], q_dd[1], q_dd[2], q_dd[3]]
     }
+}
+
+/// The two-mode state `[x, y, theta, phi, rates]` of the rope's state `s` and the swing `w`.
+fn two_mode_of(s: &State, w: &[f64; RIGGING_STATE_LEN]) -> TwoModeState {
+    [
+        s[0], s[1], s[2], s[3], w[0], w[1], s[4], s[5], s[6], s[7], w[2], w[3],
+    ]
 }
 
 #[cfg(test)]

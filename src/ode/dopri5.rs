@@ -457,10 +457,16 @@ mod tests {
         let (step, evaluations) = dp
             .integrate_past(|_, _| [0.0], 0.0, &[1.0], 3.0, None, 0.5)
             .unwrap();
-        assert!(step.covers(3.0) && !step.covers(2.49), "{step:?}");
+        assert!(step.covers(3.0), "{step:?}");
+        assert!(
+            !step.covers(step.end_time() - 0.5 - 1e-9),
+            "{step:?} is longer than 0.5"
+        );
         assert_eq!(step.at(3.0), [1.0]);
-        // An initial-step estimate, the first stage, and six per step of at least 6 steps.
-        assert!(evaluations >= 2 + 6 * 6, "{evaluations}");
+        // From the estimated first step of 1e-6 the steps grow fivefold (1e-6 ... 0.39)
+        // until h_max: 9 steps to t = 0.488, then 6 of 0.5, the last from 2.988 covering
+        // t = 3; 15 steps of 6 evaluations, plus the first stage and the estimate.
+        assert_eq!(evaluations, 2 + 6 * 15, "{step:?}");
     }
 
     #[test]

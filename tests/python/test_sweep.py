@@ -197,32 +197,47 @@ def test_the_native_runner_gives_the_fmpy_masters_rows(tmp_path):
 
 
 def test_a_worker_keeps_its_native_runner_and_restarts_it_when_it_died(tmp_path):
-    """One native runner process per worker answers batch after batch; one that died
-    (killed between two tasks) is started again and the batch gives the same rows, and
-    one that dies on a case is a SweepError that names the case."""
+    """One native runner process per worker thread answers batch after batch; one that
+    died (killed between two tasks) is started again and the batch gives the same rows;
+    one that dies on a case is a SweepError that names the case; and two threads of one
+    worker each have their own (answers never cross)."""
     _, stop_time, todo = sweep.read_definition(definition(tmp_path))
     shipped = sweep.shipment("native")
     first = sweep.run_batch(todo[:2], shipped, stop_time)
     folder = sweep.fmu_folder(shipped)
-    runner = sweep._RUNNERS[folder]
+    key = (folder, threading.get_ident())
+    runner = sweep._RUNNERS[key]
     assert sweep.run_batch(todo[:2], shipped, stop_time) == first
-    assert sweep._RUNNERS[folder] is runner  # the same process
+    assert sweep._RUNNERS[key] is runner  # the same process
     runner.kill()
     runner.wait()
     assert sweep.run_batch(todo[:2], shipped, stop_time) == first
-    assert sweep._RUNNERS[folder] is not runner
+    assert sweep._RUNNERS[key] is not runner
+    # Two threads at once, each its own batch, each its own runner.
+    answers = {}
+
+    def batch(i):
+        answers[i] = sweep.run_batch(todo[i::2], shipped, stop_time)
+
+    threads = [threading.Thread(target=batch, args=(i,)) for i in (0, 1)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert [r["case_id"] for r in answers[0]] == [c["case_id"] for c in todo[0::2] for _ in "xy"]
+    assert [r["case_id"] for r in answers[1]] == [c["case_id"] for c in todo[1::2] for _ in "xy"]
     # A runner that dies on a case, without an answer (here a stand-in that reads the
     # case and exits with status 3), stops the batch.
-    sweep._stop_runner(sweep._RUNNERS[folder])
+    sweep._stop_runner(sweep._RUNNERS[key])
     dying = subprocess.Popen(
         [sys.executable, "-c", "import sys; sys.stdin.readline(); sys.exit(3)"],
         stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True, bufsize=1,
     )  # fmt: skip
     dying.log = (tmp_path / "log").open("w+b")
-    sweep._RUNNERS[folder] = dying
+    sweep._RUNNERS[key] = dying
     with pytest.raises(sweep.SweepError, match=f"native runner exited \\(3\\) on case {todo[0]['case_id']}"):
         sweep.run_batch(todo[:1], shipped, stop_time)
-    assert folder not in sweep._RUNNERS
+    assert key not in sweep._RUNNERS
 
 
 def test_an_unknown_runner_is_refused(tmp_path):

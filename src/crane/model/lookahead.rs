@@ -11,7 +11,7 @@
 //! at the accuracy the tolerances ask for. As soon as an input changes, the step ahead is
 //! dropped and the crane lands on every communication point again, as before.
 
-use super::Crane;
+use super::{two_mode_of, Crane, RIGGING_STATE_LEN};
 use crate::crane::drive::{DriveInputs, InputValues};
 use crate::crane::error::CraneError;
 use crate::crane::rigging::TwoModeState;
@@ -44,6 +44,24 @@ impl StepAhead {
             Self::TwoMode(d) => d.covers(t),
         }
     }
+
+    /// Whether the step holds `saved`: its time inside the step, its state the step's
+    /// dense output there bit for bit (as [`Crane::advance`] leaves them).
+    fn holds(&self, saved: &Saved) -> bool {
+        match self {
+            Self::Pendulum(d) => d.covers(saved.time) && d.at(saved.time) == saved.state,
+            Self::TwoMode(d) => {
+                d.covers(saved.time) && d.at(saved.time) == two_mode_of(&saved.state, &saved.swing)
+            }
+        }
+    }
+}
+
+/// The time, state and swing of a saved state vector.
+pub(super) struct Saved {
+    pub time: f64,
+    pub state: State,
+    pub swing: [f64; RIGGING_STATE_LEN],
 }
 
 /// The input values of `inputs` where the right-hand side stays the same over time: held
@@ -158,12 +176,14 @@ impl Crane {
     }
 
     /// The held inputs and the step ahead of [`save_lookahead`](Self::save_lookahead)'s
-    /// `values`, which start at position `offset` of the state vector; the position of a
-    /// value that cannot be part of them is the error.
+    /// `values`, which start at position `offset` of the state vector whose time and state
+    /// are `saved`; the position of a value that cannot be part of them is the error.
+    /// Held inputs must be steady (`l_dot = 0`), and a step ahead must hold `saved`.
     pub(super) fn read_lookahead(
         &self,
         values: &[f64],
         offset: usize,
+        saved: &Saved,
     ) -> Result<(Option<InputValues>, Option<StepAhead>), CraneError> {
         let refused = |i: usize| CraneError::StateValue {
             index: offset + i,
@@ -187,6 +207,9 @@ impl Crane {
         } else {
             return Err(refused(0));
         };
+        if held.is_some() && l_dot != 0.0 {
+            return Err(refused(HELD_VALUES - 1));
+        }
         let rest = &values[HELD_VALUES..];
         if rest.is_empty() {
             return Ok((held, None));
@@ -200,7 +223,9 @@ impl Crane {
             Some(_) => DenseStep::from_values(rest).map(StepAhead::TwoMode),
         };
         match ahead {
-            Some(a) => Ok((held, Some(a))),
+            Some(a) if a.holds(saved) => Ok((held, Some(a))),
+            // A step that is not the saved state's: its start time is refused.
+            Some(_) => Err(refused(HELD_VALUES)),
             // Every value is finite (checked with the whole vector): the step's length or
             // its proposed successor is not positive.
             None => Err(refused(HELD_VALUES + if rest[1] > 0.0 { 2 } else { 1 })),
@@ -242,7 +267,7 @@ mod tests {
     }
 
     #[test]
-    fn held_inputs_step_past_the_points_at_the_accuracy_of_landing_on_them() {
+    fn held_inputs_step_past_the_points_within_the_tolerance_and_with_fewer_evaluations() {
         for rigging in [None, Some(Rigging::new(700.0, 1.0).unwrap())] {
             let mut ahead = swinging(DriveMode::Position, Solver::default(), rigging);
             let mut landing = ahead.clone();
@@ -313,14 +338,22 @@ mod tests {
             }
             let saved = c.state_vector();
             assert_eq!(saved.len(), c.state_vector_len() + c.step_ahead_len());
+            // Into a copy that has since landed on other inputs (no step ahead), and into
+            // a crane just built.
             let mut copy = c.clone();
-            copy.advance(0.37, &inputs(0, true)).unwrap();
+            copy.advance(0.37, &inputs(1, true)).unwrap();
+            assert!(copy.ahead.is_none());
             copy.restore(&saved).unwrap();
+            let mut fresh = swinging(DriveMode::Kinematic, Solver::default(), rigging);
+            fresh.restore(&saved).unwrap();
             for k in 0..100 {
                 c.advance(H, &inputs(k, false)).unwrap();
                 copy.advance(H, &inputs(k, false)).unwrap();
+                fresh.advance(H, &inputs(k, false)).unwrap();
             }
+            assert!(c.ahead.is_some());
             assert_eq!(copy.state_vector(), c.state_vector());
+            assert_eq!(fresh.state_vector(), c.state_vector());
         }
     }
 
