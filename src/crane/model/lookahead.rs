@@ -6,8 +6,9 @@
 //! communication point: it takes the step it would have taken, reads the state at the
 //! point from the step's dense output, and keeps the step. The next communication points
 //! that fall inside it cost no evaluation; past it the run goes on from its end, first
-//! same as last. In a swing with constant inputs this takes the crane's own step (about
-//! 50 ms for the PD drive at the default tolerances) instead of the communication step,
+//! same as last. In a swing with constant inputs this takes the crane's own step (20 to
+//! 30 ms for the PD drive, about 50 ms for the kinematic one, at the default tolerances
+//! and a swing of 0.01 to 0.05 rad) instead of the communication step,
 //! at the accuracy the tolerances ask for. As soon as an input changes, the step ahead is
 //! dropped and the crane lands on every communication point again, as before.
 
@@ -59,8 +60,11 @@ impl StepAhead {
 
 /// The time, state and swing of a saved state vector.
 pub(super) struct Saved {
+    /// The crane's time \[s\].
     pub time: f64,
+    /// The rope's state `[x, y, theta_x, theta_y, rates]`.
     pub state: State,
+    /// The rigging's `[phi_x, phi_y, phi_x', phi_y']`.
     pub swing: [f64; RIGGING_STATE_LEN],
 }
 
