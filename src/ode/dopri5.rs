@@ -100,21 +100,11 @@ impl DormandPrince {
         h: f64,
         step: Option<f64>,
     ) -> Result<Outcome<N>, OdeError> {
-        check_interval(t0, x0, h)?;
+        let (start, mut evaluations) = self.start(&mut f, t0, x0, h, step)?;
         let t_end = t0 + h;
         let mut k = [[0.0; N]; 7];
-        k[0] = f(t0, x0);
-        let mut evaluations = 1;
-        if !all_finite(&k[0]) {
-            return Err(OdeError::NonFinite { t: t0 });
-        }
-        let mut h_try = match step.filter(|s| s.is_finite() && *s > 0.0) {
-            Some(s) => s,
-            None => {
-                evaluations += 1;
-                self.initial_step(&mut f, t0, x0, &k[0], h)
-            }
-        };
+        k[0] = start.rate;
+        let mut h_try = start.h_try;
         // Smallest step that still moves the time at this scale.
         let h_min = 16.0 * f64::EPSILON * t0.abs().max(t_end.abs()).max(h);
         let (mut t, mut x) = (t0, *x0);
@@ -122,11 +112,7 @@ impl DormandPrince {
         let mut diverged = false;
         for _ in 0..self.max_steps {
             if h_try < h_min {
-                return Err(if diverged {
-                    OdeError::NonFinite { t }
-                } else {
-                    OdeError::StepSizeUnderflow { t, h: h_try }
-                });
+                return Err(too_small(diverged, t, h_try));
             }
             let last = t + (1.0 + STRETCH) * h_try >= t_end;
             let h_step = if last { t_end - t } else { h_try };
@@ -184,21 +170,7 @@ impl DormandPrince {
         step: Option<f64>,
         h_max: f64,
     ) -> Result<(DenseStep<N>, u64), OdeError> {
-        check_interval(t0, x0, t_end - t0)?;
-        let rate = f(t0, x0);
-        if !all_finite(&rate) {
-            return Err(OdeError::NonFinite { t: t0 });
-        }
-        let (h_try, evaluations) = match step.filter(|s| s.is_finite() && *s > 0.0) {
-            Some(s) => (s, 1),
-            None => (self.initial_step(&mut f, t0, x0, &rate, t_end - t0), 2),
-        };
-        let start = Start {
-            t: t0,
-            x: *x0,
-            rate,
-            h_try,
-        };
+        let (start, evaluations) = self.start(&mut f, t0, x0, t_end - t0, step)?;
         self.run_past(f, start, t_end, h_max, evaluations)
     }
 
@@ -227,6 +199,34 @@ impl DormandPrince {
         self.run_past(f, start, t_end, h_max, 0)
     }
 
+    /// Where a run over `span` from `(t0, x0)` starts: the first stage, and `step` (if a
+    /// usable size) or an estimated first step; with the evaluations taken.
+    fn start<const N: usize>(
+        &self,
+        f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+        t0: f64,
+        x0: &[f64; N],
+        span: f64,
+        step: Option<f64>,
+    ) -> Result<(Start<N>, u64), OdeError> {
+        check_interval(t0, x0, span)?;
+        let rate = f(t0, x0);
+        if !all_finite(&rate) {
+            return Err(OdeError::NonFinite { t: t0 });
+        }
+        let (h_try, evaluations) = match step.filter(|s| s.is_finite() && *s > 0.0) {
+            Some(s) => (s, 1),
+            None => (self.initial_step(f, t0, x0, &rate, span), 2),
+        };
+        let start = Start {
+            t: t0,
+            x: *x0,
+            rate,
+            h_try,
+        };
+        Ok((start, evaluations))
+    }
+
     /// The steps of [`integrate_past`](Self::integrate_past) from `start`.
     fn run_past<const N: usize>(
         &self,
@@ -249,11 +249,7 @@ impl DormandPrince {
         for _ in 0..self.max_steps {
             h_try = h_try.min(h_max);
             if h_try < h_min {
-                return Err(if diverged {
-                    OdeError::NonFinite { t }
-                } else {
-                    OdeError::StepSizeUnderflow { t, h: h_try }
-                });
+                return Err(too_small(diverged, t, h_try));
             }
             let (x_new, err) = self.trial(&mut f, t, &x, &mut k, h_try);
             evaluations += 6;
@@ -356,6 +352,16 @@ struct Start<const N: usize> {
     x: [f64; N],
     rate: [f64; N],
     h_try: f64,
+}
+
+/// Why the step size fell below the smallest one at `t`: the state blew up (`diverged`),
+/// or the error control asked for ever smaller steps.
+fn too_small(diverged: bool, t: f64, h: f64) -> OdeError {
+    if diverged {
+        OdeError::NonFinite { t }
+    } else {
+        OdeError::StepSizeUnderflow { t, h }
+    }
 }
 
 /// Whether a trial step with error norm `err` to `x_new` is accepted.
