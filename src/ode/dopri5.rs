@@ -1,10 +1,13 @@
 //! Adaptive Dormand-Prince 5(4) with FSAL, scaled error control and an exact landing.
 
 use super::combine::combine;
+use super::control::{
+    accepted, controller_factor, growth_limit, land, rejection_factor, too_small, Pair, Start,
+    Tolerances, DEFAULT_MAX_STEPS,
+};
 use super::dense::DenseStep;
-use super::{all_finite, check_interval, OdeError, Outcome};
-use crate::math;
-use crate::validation::{positive, RangeError};
+use super::{check_interval, OdeError, Outcome};
+use crate::validation::RangeError;
 
 /// Nodes c_i of the Dormand-Prince tableau.
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
@@ -49,35 +52,27 @@ const E: [f64; 7] = [
     -1.0 / 40.0,
 ];
 
-/// Safety factor of the step-size controller.
-const SAFETY: f64 = 0.9;
-/// Smallest factor by which one step may shrink the step size.
-const FAC_MIN: f64 = 0.2;
-/// Largest factor by which one step may grow the step size.
-const FAC_MAX: f64 = 5.0;
-/// A step that would leave less than this fraction of itself to the end is stretched to it.
-const STRETCH: f64 = 0.01;
-
 /// Dormand-Prince 5(4): an error-controlled explicit Runge-Kutta method (local
 /// extrapolation, first-same-as-last), accepting a step when the RMS of
 /// `err_i / (atol + rtol max(|x_i|, |x_new_i|))` is at most 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DormandPrince {
-    rtol: f64,
-    atol: f64,
+    tolerances: Tolerances,
     max_steps: u64,
 }
 
+/// The controller's exponent: the error estimate is of order 4.
+const EXPONENT: f64 = -0.2;
+
 impl DormandPrince {
     /// Default limit on steps (accepted and rejected) per interval.
-    pub const DEFAULT_MAX_STEPS: u64 = 1_000_000;
+    pub const DEFAULT_MAX_STEPS: u64 = DEFAULT_MAX_STEPS;
 
     /// An integrator with relative and absolute tolerances (finite, > 0; errors named
     /// `"rtol"` and `"atol"`).
     pub fn new(rtol: f64, atol: f64) -> Result<Self, RangeError> {
         Ok(Self {
-            rtol: positive("rtol", rtol)?,
-            atol: positive("atol", atol)?,
+            tolerances: Tolerances::new(rtol, atol)?,
             max_steps: Self::DEFAULT_MAX_STEPS,
         })
     }
@@ -100,57 +95,17 @@ impl DormandPrince {
         h: f64,
         step: Option<f64>,
     ) -> Result<Outcome<N>, OdeError> {
-        let (start, mut evaluations) = self.start(&mut f, t0, x0, h, step)?;
-        let t_end = t0 + h;
-        let mut k = [[0.0; N]; 7];
-        k[0] = start.rate;
-        let mut h_try = start.h_try;
-        // Smallest step that still moves the time at this scale.
-        let h_min = 16.0 * f64::EPSILON * t0.abs().max(t_end.abs()).max(h);
-        let (mut t, mut x) = (t0, *x0);
-        let mut rejected = false;
-        let mut diverged = false;
-        for _ in 0..self.max_steps {
-            if h_try < h_min {
-                return Err(too_small(diverged, t, h_try));
-            }
-            let last = t + (1.0 + STRETCH) * h_try >= t_end;
-            let h_step = if last { t_end - t } else { h_try };
-            let (x_new, err) = self.trial(&mut f, t, &x, &mut k, h_step);
-            evaluations += 6;
-            if accepted(err, &x_new) {
-                let growth = if rejected { 1.0 } else { FAC_MAX };
-                let proposal = h_step * controller_factor(err).min(growth);
-                if last {
-                    // A step cut short to land on the end says little about the next one:
-                    // keep the planned size unless the error asks for a smaller one.
-                    let next = if h_step < h_try && proposal >= h_step {
-                        proposal.max(h_try)
-                    } else {
-                        proposal
-                    };
-                    return Ok(Outcome {
-                        state: x_new,
-                        rhs_evaluations: evaluations,
-                        next_step: Some(next),
-                    });
-                }
-                t += h_step;
-                x = x_new;
-                k[0] = k[6];
-                h_try = proposal;
-                rejected = false;
-                diverged = false;
-            } else {
-                diverged = !err.is_finite();
-                h_try = h_step * rejection_factor(err);
-                rejected = true;
-            }
-        }
-        Err(OdeError::TooManySteps {
-            t,
-            max_steps: self.max_steps,
-        })
+        let (start, evaluations) = self.start(&mut f, t0, x0, h, step)?;
+        let mut stages = Stages([[0.0; N]; 7]);
+        land(
+            &mut stages,
+            &self.tolerances,
+            self.max_steps,
+            f,
+            start,
+            h,
+            evaluations,
+        )
     }
 
     /// Integrate `x' = f(t, x)` from `(t0, x0)` with steps of the method's own choosing, at
@@ -199,8 +154,7 @@ impl DormandPrince {
         self.run_past(f, start, t_end, h_max, 0)
     }
 
-    /// Where a run over `span` from `(t0, x0)` starts: the first stage, and `step` (if a
-    /// usable size) or an estimated first step; with the evaluations taken.
+    /// The first stage and the step to try of a run over `span` (see [`Tolerances::start`]).
     fn start<const N: usize>(
         &self,
         f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
@@ -209,22 +163,7 @@ impl DormandPrince {
         span: f64,
         step: Option<f64>,
     ) -> Result<(Start<N>, u64), OdeError> {
-        check_interval(t0, x0, span)?;
-        let rate = f(t0, x0);
-        if !all_finite(&rate) {
-            return Err(OdeError::NonFinite { t: t0 });
-        }
-        let (h_try, evaluations) = match step.filter(|s| s.is_finite() && *s > 0.0) {
-            Some(s) => (s, 1),
-            None => (self.initial_step(f, t0, x0, &rate, span), 2),
-        };
-        let start = Start {
-            t: t0,
-            x: *x0,
-            rate,
-            h_try,
-        };
-        Ok((start, evaluations))
+        self.tolerances.start(f, t0, x0, span, step, -EXPONENT)
     }
 
     /// The steps of [`integrate_past`](Self::integrate_past) from `start`.
@@ -239,11 +178,10 @@ impl DormandPrince {
         let Start {
             mut t,
             mut x,
-            rate,
+            mut rate,
             mut h_try,
         } = start;
-        let mut k = [[0.0; N]; 7];
-        k[0] = rate;
+        let mut stages = Stages([[0.0; N]; 7]);
         let h_min = 16.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(t_end - t);
         let (mut rejected, mut diverged) = (false, false);
         for _ in 0..self.max_steps {
@@ -251,23 +189,22 @@ impl DormandPrince {
             if h_try < h_min {
                 return Err(too_small(diverged, t, h_try));
             }
-            let (x_new, err) = self.trial(&mut f, t, &x, &mut k, h_try);
+            let (x_new, err) = stages.trial(&mut f, &self.tolerances, t, &x, &rate, h_try);
             evaluations += 6;
             if accepted(err, &x_new) {
-                let growth = if rejected { 1.0 } else { FAC_MAX };
-                let proposal = h_try * controller_factor(err).min(growth);
+                let proposal = h_try * controller_factor(err, EXPONENT).min(growth_limit(rejected));
                 if t + h_try >= t_end {
-                    let dense = DenseStep::new(t, h_try, &x, &x_new, &k, proposal);
+                    let dense = DenseStep::new(t, h_try, &x, &x_new, &stages.0, proposal);
                     return Ok((dense, evaluations));
                 }
                 t += h_try;
                 x = x_new;
-                k[0] = k[6];
+                rate = stages.0[6];
                 h_try = proposal;
                 (rejected, diverged) = (false, false);
             } else {
                 diverged = !err.is_finite();
-                h_try *= rejection_factor(err);
+                h_try *= rejection_factor(err, EXPONENT);
                 rejected = true;
             }
         }
@@ -276,121 +213,48 @@ impl DormandPrince {
             max_steps: self.max_steps,
         })
     }
+}
 
-    /// One trial step from `(t, x)` over `h` with `k[0] = f(t, x)`: fills the stages
-    /// `k[1..7]` and returns the fifth-order state and the scaled error norm.
-    fn trial<const N: usize>(
-        &self,
+/// The seven stages of one Dormand-Prince step; the last is the derivative at its end.
+struct Stages<const N: usize>([[f64; N]; 7]);
+
+impl<const N: usize> Pair<N> for Stages<N> {
+    const EXPONENT: f64 = EXPONENT;
+    const TRIAL_EVALUATIONS: u64 = 6;
+
+    fn trial(
+        &mut self,
         f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+        tolerances: &Tolerances,
         t: f64,
         x: &[f64; N],
-        k: &mut [[f64; N]; 7],
+        rate: &[f64; N],
         h: f64,
     ) -> ([f64; N], f64) {
+        let k = &mut self.0;
+        k[0] = *rate;
         for i in 1..7 {
             k[i] = f(t + C[i] * h, &combine(x, h, A[i], &k[..i]));
         }
         let x_new = combine(x, h, A[6], &k[..6]);
-        let err = self.error_norm(x, &x_new, &combine(&[0.0; N], h, &E, k));
+        let err = tolerances.error_norm(x, &x_new, &combine(&[0.0; N], h, &E, k));
         (x_new, err)
     }
 
-    /// RMS of `delta` scaled by `atol + rtol max(|x|, |x_new|)`.
-    fn error_norm<const N: usize>(&self, x: &[f64; N], x_new: &[f64; N], delta: &[f64; N]) -> f64 {
-        self.rms(delta, |i| x[i].abs().max(x_new[i].abs()))
-    }
-
-    /// RMS of `v_i / (atol + rtol size(i))`.
-    fn rms<const N: usize>(&self, v: &[f64; N], size: impl Fn(usize) -> f64) -> f64 {
-        let sum: f64 = v
-            .iter()
-            .enumerate()
-            .map(|(i, vi)| (vi / (self.atol + self.rtol * size(i))).powi(2))
-            .sum();
-        (sum / N.max(1) as f64).sqrt()
-    }
-
-    /// A first step size from the problem's scales (Hairer, Norsett & Wanner, II.4),
-    /// at most the interval length `h`; costs one evaluation.
-    fn initial_step<const N: usize>(
-        &self,
-        f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
-        t0: f64,
-        x0: &[f64; N],
-        f0: &[f64; N],
-        h: f64,
-    ) -> f64 {
-        let size = |i: usize| x0[i].abs();
-        let (d0, d1) = (self.rms(x0, size), self.rms(f0, size));
-        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
-            1e-6
-        } else {
-            0.01 * d0 / d1
-        }
-        .min(h);
-        let f1 = f(t0 + h0, &combine(x0, h0, &[1.0], std::slice::from_ref(f0)));
-        let mut diff = [0.0; N];
-        for (d, (a, b)) in diff.iter_mut().zip(f1.iter().zip(f0)) {
-            *d = (a - b) / h0;
-        }
-        let d2 = self.rms(&diff, size);
-        let dmax = d1.max(d2);
-        let h1 = if !dmax.is_finite() {
-            h0
-        } else if dmax <= 1e-15 {
-            (h0 * 1e-3).max(1e-6)
-        } else {
-            math::pow(0.01 / dmax, 0.2)
-        };
-        (100.0 * h0).min(h1).min(h)
-    }
-}
-
-/// Where a free run starts: the time, the state, its derivative and the step to try.
-struct Start<const N: usize> {
-    t: f64,
-    x: [f64; N],
-    rate: [f64; N],
-    h_try: f64,
-}
-
-/// Why the step size fell below the smallest one at `t`: the state blew up (`diverged`),
-/// or the error control asked for ever smaller steps.
-fn too_small(diverged: bool, t: f64, h: f64) -> OdeError {
-    if diverged {
-        OdeError::NonFinite { t }
-    } else {
-        OdeError::StepSizeUnderflow { t, h }
-    }
-}
-
-/// Whether a trial step with error norm `err` to `x_new` is accepted.
-fn accepted<const N: usize>(err: f64, x_new: &[f64; N]) -> bool {
-    err.is_finite() && err <= 1.0 && all_finite(x_new)
-}
-
-/// The factor by which a rejected step shrinks: the controller's, at most 1, or
-/// [`FAC_MIN`] where the error was not even finite.
-fn rejection_factor(err: f64) -> f64 {
-    if err.is_finite() {
-        controller_factor(err).min(1.0)
-    } else {
-        FAC_MIN
-    }
-}
-
-/// The elementary controller's factor `SAFETY err^(-1/5)`, clamped to `[FAC_MIN, FAC_MAX]`.
-fn controller_factor(err: f64) -> f64 {
-    if err == 0.0 {
-        FAC_MAX
-    } else {
-        (SAFETY * math::pow(err, -0.2)).clamp(FAC_MIN, FAC_MAX)
+    fn end_rate(
+        &mut self,
+        _: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
+        _: f64,
+        _: &[f64; N],
+    ) -> ([f64; N], u64) {
+        (self.0[6], 0)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math;
 
     /// Harmonic oscillator x'' = -x as a first-order system.
     fn oscillator(_: f64, x: &[f64; 2]) -> [f64; 2] {

@@ -1,16 +1,20 @@
-//! Ordinary differential equation integrators: fixed-step RK4 and adaptive Dormand-Prince 5(4).
+//! Ordinary differential equation integrators: fixed-step RK4 and adaptive Dormand-Prince 5(4)
+//! and 8(5,3).
 //!
-//! Both integrate an autonomous or time-dependent system `x' = f(t, x)` over a fixed-size
+//! Each integrates an autonomous or time-dependent system `x' = f(t, x)` over a fixed-size
 //! state `[f64; N]` across one interval `[t0, t0 + h]`, land exactly on its end and count
 //! the right-hand-side evaluations. Neither knows anything about the crane or FMI.
 
 mod combine;
+mod control;
 mod dense;
+mod dop853;
 mod dopri5;
 mod error;
 mod rk4;
 
 pub use dense::DenseStep;
+pub use dop853::Dop853;
 pub use dopri5::DormandPrince;
 pub use error::OdeError;
 pub use rk4::Rk4;
