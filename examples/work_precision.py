@@ -1,6 +1,6 @@
 """Work-precision of the crane's integrators against scipy (issue 14).
 
-Runs `cargo run --release --example work_precision` (RK4 and our Dormand-Prince 5(4) on the
+Runs `cargo run --release --example work_precision` (RK4 and our Dormand-Prince 5(4) and 8(5,3) on the
 Rust crane) and integrates the same two problems with scipy's DOP853 and RK45 on a numpy
 RHS written from DESIGN.md section 2, independently of the Rust code:
 
@@ -47,6 +47,8 @@ REFERENCE_RTOL = 1e-13
 RTOLS = [1e-4, 3e-5, 1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9, 3e-10, 1e-10, 3e-11, 1e-11,
          3e-12, 1e-12]
 LEVELS = [1e-4, 1e-6, 1e-8]
+# scipy's method -> ours of the same tableau, which the table compares it with
+OURS = {"DOP853": "DP8(5,3)", "RK45": "DP5(4)"}
 AGREEMENT = 1e-8  # rad: the two references must agree this well in the angles
 
 # name -> (drive: None for zero force, else the position references; initial state)
@@ -160,9 +162,10 @@ def report(problem, runs, reference, floor):
             for method, points in curves.items()}
     for method, needs in need.items():
         cells = []
-        for n, mine in zip(needs, need["DP5(4)"]):
+        # scipy's DOP853 against our DP8(5,3) (the same method), RK45 against our DP5(4)
+        for n, mine in zip(needs, need[OURS.get(method, "DP5(4)")]):
             cell = fmt_need(n)
-            if method in ("DOP853", "RK45") and n is not None and mine is not None:
+            if method in OURS and n is not None and mine is not None:
                 cell += f" (ratio {abs(n) / abs(mine):.2f})"
             cells.append(f"{cell:>24}")
         print(f"{method:<8}" + "".join(cells))
@@ -175,11 +178,11 @@ def report(problem, runs, reference, floor):
     if jump > 2:
         print(f"NOTE: a tighter setting can give a larger error: up to {jump:.0f}x ({method}); the "
               f"ratios above carry that scatter, about {jump ** 0.2:.1f}x in evaluations for a 5th-order method")
-    for method in ("DOP853", "RK45"):
-        lost = [f"{lv:g} (ratio {abs(n) / abs(mine):.2f})" for lv, n, mine in zip(LEVELS, need[method], need["DP5(4)"])
+    for method, ours in OURS.items():
+        lost = [f"{lv:g} (ratio {abs(n) / abs(mine):.2f})" for lv, n, mine in zip(LEVELS, need[method], need[ours])
                 if n is not None and (mine is None or abs(n) < abs(mine))]
         if lost:
-            print(f"NOTE: our DP5(4) does NOT beat scipy {method} in evaluations at error {', '.join(lost)}")
+            print(f"NOTE: our {ours} does NOT beat scipy {method} in evaluations at error {', '.join(lost)}")
     return curves
 
 

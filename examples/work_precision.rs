@@ -1,5 +1,5 @@
 //! Work-precision data of the crane's integrators: RK4 at several internal steps and
-//! Dormand-Prince 5(4) at several tolerances, each one integration over the whole horizon
+//! Dormand-Prince 5(4) and 8(5,3) at several tolerances, each one integration over the whole horizon
 //! with the inputs held, on two problems:
 //!
 //! - `paper`: position mode from rest, references held at (x_ref, y_ref) = (8, 4) m, the
@@ -111,7 +111,14 @@ fn settings() -> Vec<(&'static str, String, f64, Solver, bool)> {
             reference,
         )
     });
-    rk4.into_iter().chain(dp).collect()
+    let dop = RTOL[..RTOL.len() - 1].iter().map(|&rtol| {
+        let solver = Solver::Dop853 {
+            rtol,
+            atol: rtol * 1e-2,
+        };
+        ("DP8(5,3)", format!("rtol = {rtol:e}"), rtol, solver, false)
+    });
+    rk4.into_iter().chain(dp).chain(dop).collect()
 }
 
 /// `--t-end T` and `--reference-only`.

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{3c1a99eb-582f-9741-d817-4eb5b3ec323f}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
+<fmiModelDescription fmiVersion="2.0" modelName="OverheadCrane" guid="{f0d2393b-0a43-eedc-984b-c96244f59740}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="2">
   <ModelExchange modelIdentifier="OverheadCrane" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -57,6 +57,7 @@
       <Enumeration>
         <Item name="RK4" value="1" description="Classic Runge-Kutta 4 with fixed internal step h_int, the last sub-step landing on the communication point"/>
         <Item name="DormandPrince" value="2" description="Adaptive Dormand-Prince 5(4) with error control by rtol and atol"/>
+        <Item name="Dop853" value="3" description="Adaptive Dormand-Prince 8(5,3) with error control by rtol and atol: about half the evaluations of DormandPrince at tight tolerances; while the inputs stay the same, DormandPrince steps past the communication points"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -114,16 +115,16 @@
     <ScalarVariable name="theta_y_0" valueReference="14" description="Initial rope angle out of the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver" valueReference="15" description="Integrator: RK4 (fixed step h_int) or DormandPrince (adaptive, rtol and atol)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Solver" start="2"/>
+    <ScalarVariable name="solver" valueReference="15" description="Integrator: RK4 (fixed step h_int), DormandPrince or Dop853 (adaptive, rtol and atol)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Solver" start="3"/>
     </ScalarVariable>
     <ScalarVariable name="h_int" valueReference="16" description="Internal step of RK4 (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="rtol" valueReference="17" description="Relative tolerance of DormandPrince (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="rtol" valueReference="17" description="Relative tolerance of DormandPrince and Dop853 (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="0.00000001"/>
     </ScalarVariable>
-    <ScalarVariable name="atol" valueReference="18" description="Absolute tolerance of DormandPrince, in the SI unit of each state (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="atol" valueReference="18" description="Absolute tolerance of DormandPrince and Dop853, in the SI unit of each state (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" start="0.0000000001"/>
     </ScalarVariable>
     <ScalarVariable name="x_ref" valueReference="19" description="Girder position reference (position mode)" causality="input" variability="continuous">
@@ -207,8 +208,8 @@
     <ScalarVariable name="mode_item" valueReference="45" description="mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince, 3 Dop853 override it" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_hook" valueReference="47" description="Hook block mass (&gt;= 0; &gt; 0 with rigging): a point mass at the end of the hoist rope. Without rigging it adds to the payload" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0" start="0"/>

@@ -618,6 +618,20 @@ fn bad_parameters_are_refused_by_name() {
                 atol: 0.0,
             },
         ),
+        (
+            "rtol",
+            Solver::Dop853 {
+                rtol: 0.0,
+                atol: 1e-6,
+            },
+        ),
+        (
+            "atol",
+            Solver::Dop853 {
+                rtol: 1e-6,
+                atol: f64::NAN,
+            },
+        ),
     ];
     for (name, solver) in solvers {
         assert_eq!(solver.validate().unwrap_err().name, name);
@@ -634,12 +648,16 @@ fn a_failed_step_leaves_the_crane_unchanged() {
     // reports a non-finite state and the crane keeps its last good state and time. (Two
     // steps with the same inputs first: Dormand-Prince then has a step ahead, which no
     // refused step may use or change.)
-    for solver in [dp(1e-8), Solver::Rk4 { h_int: 1e-3 }] {
+    let dop853 = Solver::Dop853 {
+        rtol: 1e-8,
+        atol: 1e-8,
+    };
+    for solver in [dp(1e-8), dop853, Solver::Rk4 { h_int: 1e-3 }] {
         let mut c = crane(0.2, -0.1, DriveMode::Force, solver);
         c.advance(0.1, &DriveInputs::default()).unwrap();
         c.advance(0.01, &DriveInputs::default()).unwrap();
         let ahead = c.state_vector().len() > c.state_vector_len();
-        assert_eq!(ahead, solver == dp(1e-8), "{solver:?}");
+        assert_eq!(ahead, solver != Solver::Rk4 { h_int: 1e-3 }, "{solver:?}");
         let before = c.clone();
         let huge = DriveInputs::held(InputValues {
             f_x: 1e300,
@@ -1018,4 +1036,47 @@ fn a_restored_state_continues_bit_for_bit_while_hoisting() {
         b.advance(0.1, &u).unwrap();
     }
     assert_eq!(a.state_vector(), b.state_vector());
+}
+
+#[test]
+fn dop853_follows_a_held_staircase_as_dormand_prince_does_in_fewer_evaluations() {
+    // The references of a PD move held over each 10 ms step (a staircase, as a master
+    // feeds them), 8 s: the force jumps at every step, so each step is integrated afresh.
+    // Against Dormand-Prince 5(4) at rtol = 1e-12, both methods at the default tolerances
+    // (rtol 1e-8, atol 1e-10) end within 1e-9 in positions and angles (measured: 1.8e-11
+    // and 4.3e-13). DOP853 takes one step per 10 ms, 12 evaluations (the first stage and
+    // 11 more; measured 12.09 per step), Dormand-Prince 5(4) about 27: under half.
+    let run = |solver: Solver| {
+        let mut c = crane(0.0, 0.0, DriveMode::Position, solver);
+        for k in 0..800 {
+            let t = f64::from(k) * 0.01;
+            let inputs = DriveInputs::held(InputValues {
+                x_ref: 0.5 * t,
+                y_ref: 0.25 * t,
+                ..Default::default()
+            });
+            c.advance(0.01, &inputs).unwrap();
+        }
+        (*c.state(), c.rhs_evaluations())
+    };
+    let (reference, _) = run(dp(1e-12));
+    let defaults = |dop: bool| {
+        let (rtol, atol) = (1e-8, 1e-10);
+        if dop {
+            Solver::Dop853 { rtol, atol }
+        } else {
+            Solver::DormandPrince { rtol, atol }
+        }
+    };
+    let (five, five_evaluations) = run(defaults(false));
+    let (eight, eight_evaluations) = run(defaults(true));
+    for (name, s) in [("DormandPrince", five), ("Dop853", eight)] {
+        let error = (0..4).map(|i| (s[i] - reference[i]).abs()).fold(0.0, f64::max);
+        assert!(error < 1e-9, "{name}: error {error:e}");
+    }
+    assert!(eight_evaluations < 800 * 25 / 2, "{eight_evaluations}");
+    assert!(
+        2 * eight_evaluations < five_evaluations,
+        "{eight_evaluations} against {five_evaluations}"
+    );
 }

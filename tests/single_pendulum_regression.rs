@@ -3,17 +3,19 @@
 //! by this same run on the crane of commit 9ef167f, the last one without rigging, and
 //! checked equal on the crane with it: any change of the single pendulum's arithmetic,
 //! however small, changes it. (A deliberate change of the single pendulum must record the
-//! new hash and say why in its commit.)
+//! new hash and say why in its commit.) The crane's default solver is now Dormand-Prince
+//! 8(5,3); the hash of Dormand-Prince 5(4) and RK4 is the one of 9ef167f, and the runs with
+//! Dormand-Prince 8(5,3) have their own, recorded when it was added.
 
 use antisway::crane::{Crane, CraneParams, DriveInputs, DriveMode, InputValues, Solver};
 use antisway::math;
 
-/// FNV-1a over the bits of every state vector of a 20 s run in each drive mode with both
-/// solvers: position references, forces and accelerations that move, and a hoist.
-fn run_hash() -> u64 {
+/// FNV-1a over the bits of every state vector of a 20 s run in each drive mode with each
+/// of `solvers`: position references, forces and accelerations that move, and a hoist.
+fn run_hash(solvers: &[Solver]) -> u64 {
     let mut hash = 0xcbf2_9ce4_8422_2325u64;
     for mode in [DriveMode::Position, DriveMode::Force, DriveMode::Kinematic] {
-        for solver in [Solver::default(), Solver::Rk4 { h_int: 1e-3 }] {
+        for &solver in solvers {
             let p = CraneParams {
                 theta_x_0: 0.05,
                 ..Default::default()
@@ -51,5 +53,11 @@ fn run_hash() -> u64 {
 
 #[test]
 fn without_rigging_the_crane_is_bit_for_bit_the_single_pendulum_it_was() {
-    assert_eq!(run_hash(), 0x82ab_d6f2_f65f_8858);
+    let dormand_prince = Solver::DormandPrince {
+        rtol: 1e-8,
+        atol: 1e-10,
+    };
+    let rk4 = Solver::Rk4 { h_int: 1e-3 };
+    assert_eq!(run_hash(&[dormand_prince, rk4]), 0x82ab_d6f2_f65f_8858);
+    assert_eq!(run_hash(&[Solver::default()]), 0xd775_9d2e_e91e_3ef5);
 }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{2224a97c-81b2-f507-dc08-b46234001952}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="OverheadCrane" instantiationToken="{d11f236c-6a1b-eb9a-012b-6fd36ef2f1ed}" description="Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince" generationTool="antisway 0.1.0" variableNamingConvention="flat">
   <ModelExchange modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" needsCompletedIntegratorStep="false" providesEvaluateDiscreteStates="false"/>
   <CoSimulation modelIdentifier="OverheadCrane" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false" canHandleVariableCommunicationStepSize="true" maxOutputDerivativeOrder="0" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="false" canReturnEarlyAfterIntermediateUpdate="false" hasEventMode="false"/>
   <UnitDefinitions>
@@ -67,6 +67,7 @@
     <EnumerationType name="Solver">
       <Item name="RK4" value="1" description="Classic Runge-Kutta 4 with fixed internal step h_int, the last sub-step landing on the communication point"/>
       <Item name="DormandPrince" value="2" description="Adaptive Dormand-Prince 5(4) with error control by rtol and atol"/>
+      <Item name="Dop853" value="3" description="Adaptive Dormand-Prince 8(5,3) with error control by rtol and atol: about half the evaluations of DormandPrince at tight tolerances; while the inputs stay the same, DormandPrince steps past the communication points"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>
@@ -94,10 +95,10 @@
     <Float64 name="y_0" valueReference="12" description="Initial trolley position (at rest)" causality="parameter" variability="fixed" initial="exact" declaredType="m" start="0"/>
     <Float64 name="theta_x_0" valueReference="13" description="Initial rope angle in the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" declaredType="rad (deg)" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
     <Float64 name="theta_y_0" valueReference="14" description="Initial rope angle out of the x-z plane, in (-90, 90) deg (zero rate)" causality="parameter" variability="fixed" initial="exact" declaredType="rad (deg)" min="-1.5707963267948966" max="1.5707963267948966" start="0"/>
-    <Enumeration name="solver" valueReference="15" description="Integrator: RK4 (fixed step h_int) or DormandPrince (adaptive, rtol and atol)" causality="parameter" variability="fixed" initial="exact" declaredType="Solver" start="2"/>
+    <Enumeration name="solver" valueReference="15" description="Integrator: RK4 (fixed step h_int), DormandPrince or Dop853 (adaptive, rtol and atol)" causality="parameter" variability="fixed" initial="exact" declaredType="Solver" start="3"/>
     <Float64 name="h_int" valueReference="16" description="Internal step of RK4 (&gt; 0)" causality="parameter" variability="fixed" initial="exact" declaredType="s" min="0" start="0.001"/>
-    <Float64 name="rtol" valueReference="17" description="Relative tolerance of DormandPrince (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.00000001"/>
-    <Float64 name="atol" valueReference="18" description="Absolute tolerance of DormandPrince, in the SI unit of each state (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.0000000001"/>
+    <Float64 name="rtol" valueReference="17" description="Relative tolerance of DormandPrince and Dop853 (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.00000001"/>
+    <Float64 name="atol" valueReference="18" description="Absolute tolerance of DormandPrince and Dop853, in the SI unit of each state (&gt; 0)" causality="parameter" variability="fixed" initial="exact" min="0" start="0.0000000001"/>
     <Float64 name="x_ref" valueReference="19" description="Girder position reference (position mode)" causality="input" variability="continuous" declaredType="m" start="0"/>
     <Float64 name="y_ref" valueReference="20" description="Trolley position reference (position mode)" causality="input" variability="continuous" declaredType="m" start="0"/>
     <Float64 name="f_x" valueReference="21" description="Girder drive force (force mode)" causality="input" variability="continuous" declaredType="N" start="0"/>
@@ -125,7 +126,7 @@
     <Float64 name="f_pendulum" valueReference="43" description="Small-swing natural frequency sqrt(g/l_rope)/(2 pi) at the current rope length, for a shaper&apos;s frequency input" causality="output" variability="continuous" initial="calculated" declaredType="Hz"/>
     <Float64 name="T_rope" valueReference="44" description="Rope tension: m g for a payload hanging at rest ((m_hook + m) g with rigging), m (g - l&apos;&apos;) when paying out at acceleration l&apos;&apos;" causality="output" variability="continuous" initial="calculated" declaredType="N"/>
     <Int32 name="mode_item" valueReference="45" description="mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
-    <Int32 name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it" causality="parameter" variability="fixed" initial="exact" min="0" max="2" start="0"/>
+    <Int32 name="solver_item" valueReference="46" description="solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince, 3 Dop853 override it" causality="parameter" variability="fixed" initial="exact" min="0" max="3" start="0"/>
     <Float64 name="m_hook" valueReference="47" description="Hook block mass (&gt;= 0; &gt; 0 with rigging): a point mass at the end of the hoist rope. Without rigging it adds to the payload" causality="parameter" variability="fixed" initial="exact" declaredType="kg" min="0" start="0"/>
     <Float64 name="l_rigging" valueReference="48" description="Rigging length from the hook to the payload, in [0, l_max]; 0 (default): the payload hangs on the rope (one mode), &gt; 0: hook and payload form a double pendulum (two modes)" causality="parameter" variability="fixed" initial="exact" declaredType="m" min="0" start="0"/>
     <Float64 name="phi_x" valueReference="49" description="Rigging angle in the x-z plane (theta_x without rigging)" causality="output" variability="continuous" initial="calculated" declaredType="rad (deg)"/>

@@ -104,7 +104,7 @@ impl Crane {
                     allowed: format!(
                         "(0, {limit:.3e}] for RK4 with this hook and rigging: f_mode2 reaches \
                          {fastest:.4} Hz at l_min = {} m, and RK4 needs 2 pi f_mode2 h_int <= \
-                         {RK4_OSCILLATION_LIMIT}; or solver = DormandPrince",
+                         {RK4_OSCILLATION_LIMIT}; or an adaptive solver (Dop853, DormandPrince)",
                         p.l_min
                     )
                     .into(),

@@ -1,6 +1,6 @@
 //! The choice of integrator for the crane and its dispatch.
 
-use crate::ode::{DormandPrince, OdeError, Outcome, Rk4};
+use crate::ode::{Dop853, DormandPrince, OdeError, Outcome, Rk4};
 use crate::validation::RangeError;
 
 /// Which integrator advances the crane.
@@ -18,12 +18,21 @@ pub enum Solver {
         /// Absolute tolerance (in the state's SI units).
         atol: f64,
     },
+    /// Adaptive Dormand-Prince 8(5,3) with relative and absolute tolerances (> 0). While
+    /// the inputs stay the same the crane steps past the communication points with
+    /// Dormand-Prince 5(4) at the same tolerances, for its dense output.
+    Dop853 {
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance (in the state's SI units).
+        atol: f64,
+    },
 }
 
 impl Default for Solver {
-    /// Dormand-Prince with `rtol = 1e-8`, `atol = 1e-10`.
+    /// Dormand-Prince 8(5,3) with `rtol = 1e-8`, `atol = 1e-10`.
     fn default() -> Self {
-        Self::DormandPrince {
+        Self::Dop853 {
             rtol: 1e-8,
             atol: 1e-10,
         }
@@ -42,6 +51,8 @@ impl Solver {
 pub(super) enum Integrator {
     Rk4(Rk4),
     DormandPrince(DormandPrince),
+    /// DOP853 lands on the communication points; `past` steps past them.
+    Dop853 { landing: Dop853, past: DormandPrince },
 }
 
 impl Integrator {
@@ -52,7 +63,20 @@ impl Integrator {
             Solver::DormandPrince { rtol, atol } => {
                 Self::DormandPrince(DormandPrince::new(rtol, atol)?)
             }
+            Solver::Dop853 { rtol, atol } => Self::Dop853 {
+                landing: Dop853::new(rtol, atol)?,
+                past: DormandPrince::new(rtol, atol)?,
+            },
         })
+    }
+
+    /// The integrator that steps past the communication points while the inputs stay the
+    /// same, where there is one (the adaptive methods).
+    pub(super) fn stepping_past(&self) -> Option<DormandPrince> {
+        match *self {
+            Self::Rk4(_) => None,
+            Self::DormandPrince(dp) | Self::Dop853 { past: dp, .. } => Some(dp),
+        }
     }
 
     /// Integrate `f` from `(t0, x0)` over `h`, starting with step size `step` where the
@@ -68,6 +92,7 @@ impl Integrator {
         match self {
             Self::Rk4(rk) => rk.integrate(f, t0, x0, h),
             Self::DormandPrince(dp) => dp.integrate(f, t0, x0, h, step),
+            Self::Dop853 { landing, .. } => landing.integrate(f, t0, x0, h, step),
         }
     }
 }

@@ -163,12 +163,14 @@ pub static DRIVE_MODE: EnumerationType = EnumerationType {
 /// The crane's drive modes in the order of the `DriveMode` items.
 const DRIVE_MODES: [DriveMode; 3] = [DriveMode::Position, DriveMode::Force, DriveMode::Kinematic];
 
-/// The `solver` choices: item 1 is RK4 (`h_int`), item 2 Dormand-Prince (`rtol`, `atol`).
+/// The `solver` choices: item 1 is RK4 (`h_int`), item 2 Dormand-Prince 5(4) and item 3
+/// Dormand-Prince 8(5,3) (both `rtol`, `atol`).
 pub static SOLVER: EnumerationType = EnumerationType {
     name: "Solver",
     items: &[
         item("RK4", "Classic Runge-Kutta 4 with fixed internal step h_int, the last sub-step landing on the communication point"),
         item("DormandPrince", "Adaptive Dormand-Prince 5(4) with error control by rtol and atol"),
+        item("Dop853", "Adaptive Dormand-Prince 8(5,3) with error control by rtol and atol: about half the evaluations of DormandPrince at tight tolerances; while the inputs stay the same, DormandPrince steps past the communication points"),
     ],
 };
 
@@ -221,13 +223,13 @@ static VARIABLES: [Variable; 65] = [
         .display_unit("deg")
         .min(-FRAC_PI_2)
         .max(FRAC_PI_2),
-    Variable::enumeration_parameter("solver", vr::SOLVER, &SOLVER, 2, "Integrator: RK4 (fixed step h_int) or DormandPrince (adaptive, rtol and atol)"),
+    Variable::enumeration_parameter("solver", vr::SOLVER, &SOLVER, 3, "Integrator: RK4 (fixed step h_int), DormandPrince or Dop853 (adaptive, rtol and atol)"),
     Variable::real_parameter("h_int", vr::H_INT, 1e-3, "Internal step of RK4 (> 0)")
         .unit(Unit::SECOND)
         .min(0.0),
-    Variable::real_parameter("rtol", vr::RTOL, 1e-8, "Relative tolerance of DormandPrince (> 0)")
+    Variable::real_parameter("rtol", vr::RTOL, 1e-8, "Relative tolerance of DormandPrince and Dop853 (> 0)")
         .min(0.0),
-    Variable::real_parameter("atol", vr::ATOL, 1e-10, "Absolute tolerance of DormandPrince, in the SI unit of each state (> 0)")
+    Variable::real_parameter("atol", vr::ATOL, 1e-10, "Absolute tolerance of DormandPrince and Dop853, in the SI unit of each state (> 0)")
         .min(0.0),
     Variable::real_input("x_ref", vr::X_REF, 0.0, "Girder position reference (position mode)")
         .unit(Unit::METRE),
@@ -297,7 +299,7 @@ static VARIABLES: [Variable; 65] = [
         .unit(Unit::NEWTON)
         .depends_on(&["x_ref", "y_ref", "f_x", "f_y", "a_x", "a_y", "l_dot", "l_ddot"]),
     Variable::enumeration_alias("mode_item", vr::MODE_ITEM, &DRIVE_MODE, "mode as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps mode; 1 position, 2 force, 3 kinematic override it"),
-    Variable::enumeration_alias("solver_item", vr::SOLVER_ITEM, &SOLVER, "solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince override it"),
+    Variable::enumeration_alias("solver_item", vr::SOLVER_ITEM, &SOLVER, "solver as an Integer, for importers that cannot set Enumeration variables (OSP libcosim, ecos): 0 (default) keeps solver; 1 RK4, 2 DormandPrince, 3 Dop853 override it"),
     Variable::real_parameter("m_hook", vr::M_HOOK, 0.0, "Hook block mass (>= 0; > 0 with rigging): a point mass at the end of the hoist rope. Without rigging it adds to the payload")
         .unit(Unit::KILOGRAM)
         .min(0.0),
@@ -454,19 +456,17 @@ fn hook(values: &Values) -> Result<(f64, f64), RangeError> {
     ))
 }
 
-/// The two integrator settings given by `values`, `[RK4, Dormand-Prince]`, both checked
-/// whichever `solver` selects.
-fn solvers(values: &Values) -> Result<[Solver; 2], RangeError> {
+/// The integrator settings given by `values` in the order of the `Solver` items, `[RK4,
+/// Dormand-Prince 5(4), Dormand-Prince 8(5,3)]`, all checked whichever `solver` selects.
+fn solvers(values: &Values) -> Result<[Solver; 3], RangeError> {
     let rk4 = Solver::Rk4 {
         h_int: values.real(vr::H_INT),
     };
-    let dormand_prince = Solver::DormandPrince {
-        rtol: values.real(vr::RTOL),
-        atol: values.real(vr::ATOL),
-    };
+    let (rtol, atol) = (values.real(vr::RTOL), values.real(vr::ATOL));
+    let dormand_prince = Solver::DormandPrince { rtol, atol };
     rk4.validate()?;
     dormand_prince.validate()?;
-    Ok([rk4, dormand_prince])
+    Ok([rk4, dormand_prince, Solver::Dop853 { rtol, atol }])
 }
 
 /// The inputs read from `values` by `read` (their values or their slopes).
@@ -776,7 +776,7 @@ mod tests {
         let model = OverheadCrane::initialize(&start(), 0.0).unwrap();
         assert_eq!(model.crane.mode(), DriveMode::Position);
         assert_eq!(*model.crane.solver(), Solver::default());
-        let [rk4, _] = solvers(&start()).unwrap();
+        let [rk4, _, _] = solvers(&start()).unwrap();
         assert_eq!(rk4, Solver::Rk4 { h_int: 1e-3 });
     }
 
@@ -894,10 +894,14 @@ mod tests {
         assert_eq!(model.crane.mode(), DriveMode::Kinematic);
         assert_eq!(*model.crane.solver(), Solver::Rk4 { h_int: 2e-3 });
         values.set_integer(vr::SOLVER, 3);
+        let model = OverheadCrane::initialize(&values, 0.0).unwrap();
+        let (rtol, atol) = (1e-8, 1e-10);
+        assert_eq!(*model.crane.solver(), Solver::Dop853 { rtol, atol });
+        values.set_integer(vr::SOLVER, 4);
         let err = OverheadCrane::initialize(&values, 0.0).unwrap_err();
         assert_eq!(
             err.message,
-            "solver = 3 is not allowed: the allowed range is 1 (RK4) .. 2 (DormandPrince)"
+            "solver = 4 is not allowed: the allowed range is 1 (RK4) .. 3 (Dop853)"
         );
         for item in [0, i32::MIN] {
             values.set_integer(vr::MODE, item);

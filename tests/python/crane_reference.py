@@ -11,7 +11,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 MODE = {"position": 1, "force": 2, "kinematic": 3}
-SOLVER = {"RK4": 1, "DormandPrince": 2}
+SOLVER = {"RK4": 1, "DormandPrince": 2, "Dop853": 3}
 
 # The paper's Table 1, the FMU's defaults.
 TABLE_1 = {"M_x": 10000.0, "M_y": 2000.0, "m": 7000.0, "l": 2.5, "g": 9.81}

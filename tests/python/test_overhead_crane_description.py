@@ -101,10 +101,11 @@ def test_enumerations_and_their_defaults(md):
     mode, solver = variables["mode"], variables["solver"]
     assert [(i.name, int(i.value)) for i in mode.declaredType.items] == list(MODE.items())
     assert [(i.name, int(i.value)) for i in solver.declaredType.items] == list(SOLVER.items())
-    # The paper's set-up drives the carts by the PD position loop; the adaptive solver is the
-    # default because it meets its tolerance whatever the communication step and parameters.
+    # The paper's set-up drives the carts by the PD position loop; an adaptive solver is the
+    # default because it meets its tolerance whatever the communication step and parameters,
+    # and Dormand-Prince 8(5,3) because it takes half the evaluations of 5(4) at rtol 1e-8.
     assert int(mode.start) == MODE["position"]
-    assert int(solver.start) == SOLVER["DormandPrince"]
+    assert int(solver.start) == SOLVER["Dop853"]
 
 
 def test_default_gains_place_the_drive_loop_at_five_times_the_pendulum_frequency(md):

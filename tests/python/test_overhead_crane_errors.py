@@ -74,7 +74,7 @@ def test_bad_parameter_is_refused_in_initialization_mode_and_the_instance_stops(
 
 @pytest.mark.parametrize("name, value, allowed", [("mode", 4, "1 (position) .. 3 (kinematic)"),
                                                   ("mode", 0, "1 (position) .. 3 (kinematic)"),
-                                                  ("solver", 3, "1 (RK4) .. 2 (DormandPrince)")])
+                                                  ("solver", 4, "1 (RK4) .. 3 (Dop853)")])
 def test_bad_enumeration_item_is_refused(master, name, value, allowed):
     m = master("OverheadCrane").instantiate()
     with pytest.raises(FMICallException):

@@ -109,11 +109,12 @@ def reference_trajectory():
 @pytest.mark.parametrize(
     "solver",
     [
-        {},  # the default, Dormand-Prince at rtol 1e-8: measured 1.6e-7 rad
-        {"rtol": 1e-10, "atol": 1e-12},  # measured 1.5e-9 rad
+        {},  # the default, Dormand-Prince 8(5,3) at rtol 1e-8: measured 9.2e-9 rad
+        {"solver": SOLVER["DormandPrince"]},  # rtol 1e-8: measured 1.6e-7 rad
+        {"solver": SOLVER["DormandPrince"], "rtol": 1e-10, "atol": 1e-12},  # measured 1.5e-9 rad
         {"solver": SOLVER["RK4"]},  # h_int = 1 ms: measured 5.6e-11 rad
     ],
-    ids=["DormandPrince-1e-8", "DormandPrince-1e-10", "RK4-1ms"],
+    ids=["Dop853-1e-8", "DormandPrince-1e-8", "DormandPrince-1e-10", "RK4-1ms"],
 )
 def test_nonlinear_trajectory_agrees_with_an_independent_solution(master, reference_trajectory, solver):
     # Force mode from 0.3 / -0.2 rad under the varying force (swings up to 0.35 rad) for 30 s,
@@ -184,9 +185,9 @@ def step_grids(t_end=5.0):
     return {"1ms": [1e-3] * 5000, "10ms": [1e-2] * 500, "0.1s": [0.1] * 50, "random": random}
 
 
-@pytest.mark.parametrize("solver", ["DormandPrince", "RK4"])
+@pytest.mark.parametrize("solver", ["Dop853", "DormandPrince", "RK4"])
 def test_results_do_not_depend_on_the_communication_step(master, solver):
-    # 5 s of ramp following from 0.1 / -0.05 rad. Dormand-Prince (rtol 1e-8) builds its own
+    # 5 s of ramp following from 0.1 / -0.05 rad. Dormand-Prince 8(5,3) and 5(4) (rtol 1e-8) build their own
     # step grid inside each communication step, so the runs differ by its error: below
     # rtol times the largest state value (2.4 m) (measured 1.3e-9 at 0.1 s steps). RK4
     # (h_int = 1 ms) takes the same sub-steps on the three uniform grids and agrees to
@@ -199,7 +200,7 @@ def test_results_do_not_depend_on_the_communication_step(master, solver):
         finals[name] = ramp_run(m, steps)
     base = finals.pop("1ms")
     worst = max(np.abs(z - base).max() for z in finals.values())
-    bound = 1e-8 * np.abs(base).max() if solver == "DormandPrince" else 1e-12
+    bound = 1e-12 if solver == "RK4" else 1e-8 * np.abs(base).max()
     assert worst < bound
 
 

@@ -8,8 +8,8 @@ from crane_reference import MODE, SOLVER, STATE
 
 H = 0.037
 PARAMETERS = {"theta_x_0": 0.3, "theta_y_0": -0.2, "f_max": 2e5}
-SOLVERS = [{"solver": SOLVER["DormandPrince"]}, {"solver": SOLVER["RK4"], "h_int": 4e-3}]
-IDS = ["DormandPrince", "RK4"]
+SOLVERS = [{"solver": SOLVER["Dop853"]}, {"solver": SOLVER["DormandPrince"]}, {"solver": SOLVER["RK4"], "h_int": 4e-3}]
+IDS = ["Dop853", "DormandPrince", "RK4"]
 
 
 def drive(m, t, n):

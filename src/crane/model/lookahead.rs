@@ -17,7 +17,6 @@ use crate::crane::drive::{DriveInputs, InputValues};
 use crate::crane::error::CraneError;
 use crate::crane::rigging::TwoModeState;
 use crate::crane::rope::Rope;
-use crate::crane::solver::Integrator;
 use crate::crane::state::State;
 use crate::ode::{DenseStep, DormandPrince, OdeError};
 
@@ -77,10 +76,10 @@ pub(super) fn steady(inputs: &DriveInputs) -> Option<InputValues> {
 
 impl Crane {
     /// Advance over `h` by stepping past the end, where the inputs qualify: steady, the
-    /// same as on the step before, and the integrator Dormand-Prince. `Ok(false)` where
+    /// same as on the step before, and the integrator adaptive. `Ok(false)` where
     /// they do not; on error nothing changes.
     pub(super) fn advance_ahead(&mut self, h: f64, inputs: &DriveInputs) -> Result<bool, OdeError> {
-        let (Integrator::DormandPrince(dp), Some(held)) = (self.integrator, steady(inputs)) else {
+        let (Some(dp), Some(held)) = (self.integrator.stepping_past(), steady(inputs)) else {
             return Ok(false);
         };
         if self.held != Some(held) {
