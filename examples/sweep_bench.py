@@ -2,7 +2,8 @@
 worker for each drive, with the fmpy master written on fmpy's API (FMU2Slave getReal,
 setReal, doStep), with the study's fmpy master (paper.record: the same calls by address)
 and with the native runner (sweep-runner), on the same cases; then whole sweeps with 1
-and 2 local workers (native runner), with the scaling ratio.
+and 2 local workers (native runner), with the scaling ratio. Each per-worker figure is
+the best of three rounds, the masters taking turns.
 
     scripts/sweep-bench [--cases N]
 """
@@ -21,6 +22,9 @@ import sweep  # noqa: E402
 DRIVES = ("PD", "kinematic")
 # Per worker: (label, runner, whether paper.record calls the FMI functions by address).
 MASTERS = (("fmpy API", "fmpy", False), ("fmpy study", "fmpy", True), ("native", "native", True))
+# Rounds per measurement: the machines here are noisy, and the fastest round is the one
+# least disturbed.
+ROUNDS = 3
 
 
 def grid(cases, folder, drives=DRIVES):
@@ -33,20 +37,23 @@ def grid(cases, folder, drives=DRIVES):
     return path
 
 
-def per_worker(cases, folder, drive):
-    """Cases/s of run_batch in this process for each master, on the same cases."""
+def per_worker(cases, folder, drive, rounds=ROUNDS):
+    """Cases/s of run_batch in this process for each master, on the same cases: the best
+    of `rounds` rounds, the masters taking turns in each."""
     _, stop_time, todo = sweep.read_definition(grid(cases, folder, [drive]))
     rates = {}
-    for label, runner, direct in MASTERS:
-        shipped = sweep.shipment(runner)
-        paper.DIRECT_CALLS = direct
-        try:
-            sweep.run_batch(todo[:1], shipped, stop_time)  # warm up: the folder, the imports
-            start = time.perf_counter()
-            sweep.run_batch(todo, shipped, stop_time)
-            rates[label] = len(todo) / (time.perf_counter() - start)
-        finally:
-            paper.DIRECT_CALLS = True
+    for _ in range(rounds):
+        for label, runner, direct in MASTERS:
+            shipped = sweep.shipment(runner)
+            paper.DIRECT_CALLS = direct
+            try:
+                sweep.run_batch(todo[:1], shipped, stop_time)  # warm up: the folder, the imports
+                start = time.perf_counter()
+                sweep.run_batch(todo, shipped, stop_time)
+                rate = len(todo) / (time.perf_counter() - start)
+                rates[label] = max(rate, rates.get(label, 0.0))
+            finally:
+                paper.DIRECT_CALLS = True
     return rates
 
 

@@ -1071,7 +1071,9 @@ fn dop853_follows_a_held_staircase_as_dormand_prince_does_in_fewer_evaluations()
     let (five, five_evaluations) = run(defaults(false));
     let (eight, eight_evaluations) = run(defaults(true));
     for (name, s) in [("DormandPrince", five), ("Dop853", eight)] {
-        let error = (0..4).map(|i| (s[i] - reference[i]).abs()).fold(0.0, f64::max);
+        let error = (0..4)
+            .map(|i| (s[i] - reference[i]).abs())
+            .fold(0.0, f64::max);
         assert!(error < 1e-9, "{name}: error {error:e}");
     }
     assert!(eight_evaluations < 800 * 25 / 2, "{eight_evaluations}");

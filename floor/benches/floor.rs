@@ -177,6 +177,7 @@ fn crane_scenario(name: &'static str, solver: Solver) -> Scenario {
     let (item, reals) = match solver {
         Solver::Rk4 { h_int } => (1, vec![(vr::H_INT, h_int)]),
         Solver::DormandPrince { rtol, atol } => (2, vec![(vr::RTOL, rtol), (vr::ATOL, atol)]),
+        Solver::Dop853 { rtol, atol } => (3, vec![(vr::RTOL, rtol), (vr::ATOL, atol)]),
     };
     Scenario {
         name,
@@ -251,7 +252,8 @@ fn open(fmu: &BuiltFmu, scenario: &Scenario) -> CHarness {
         .unwrap_or_else(|e| panic!("{}: {e}", scenario.name))
 }
 
-/// The crane: RK4 at 1 ms and the Dormand-Prince default against the C crane.
+/// The crane: RK4 at 1 ms and Dormand-Prince 5(4) at the default tolerances against the C
+/// crane.
 fn crane(layer: &mut Vec<(String, f64)>) {
     let fmu = BuiltFmu::open("OverheadCrane").unwrap();
     println!("OverheadCrane: set x_ref, y_ref; fmi2DoStep(10 ms); get theta_x, theta_y");
@@ -287,7 +289,11 @@ fn crane(layer: &mut Vec<(String, f64)>) {
         },
         steps,
     );
-    let dp_error = max_error(&rust_angles(Solver::default(), steps), &reference);
+    let dormand_prince = Solver::DormandPrince {
+        rtol: 1e-8,
+        atol: 1e-10,
+    };
+    let dp_error = max_error(&rust_angles(dormand_prince, steps), &reference);
     let (h_int, c_error) = (0..10)
         .map(|k| {
             let h_int = H / f64::from(1 << k);
@@ -295,7 +301,7 @@ fn crane(layer: &mut Vec<(String, f64)>) {
         })
         .find(|&(_, e)| e <= dp_error)
         .expect("RK4 at h / 512 is as accurate as Dormand-Prince at 1e-8");
-    let dp = crane_scenario("Dormand-Prince default", Solver::default());
+    let dp = crane_scenario("Dormand-Prince 5(4) rtol 1e-8", dormand_prince);
     let (mut harness, mut direct) = (
         open(&fmu, &dp),
         Direct::<overhead_crane::OverheadCrane>::new(&dp.parameters),

@@ -168,9 +168,9 @@ impl Crane {
     /// `[l_min, l_max]` at any instant is refused before it starts. On error nothing
     /// changes, so the last good state is kept.
     ///
-    /// While the inputs stay the same from step to step, Dormand-Prince steps past the
-    /// end and reads the state there from its dense output ([`lookahead`]); otherwise,
-    /// and with RK4, every step lands on the end.
+    /// While the inputs stay the same from step to step, an adaptive solver steps past the
+    /// end with Dormand-Prince 5(4) and reads the state there from its dense output
+    /// ([`lookahead`]); otherwise, and with RK4, every step lands on the end.
     pub fn advance(&mut self, h: f64, inputs: &DriveInputs) -> Result<(), CraneError> {
         if !(h.is_finite() && h > 0.0) {
             return Err(OdeError::InvalidInterval { t: self.time, h }.into());
@@ -629,14 +629,22 @@ mod tests {
     fn with_rigging_both_solvers_keep_the_free_swing_energy() {
         // Force mode without force, 10 s of two-mode swing from theta_x_0 = 0.2 rad: E (of
         // the carts, hook and payload) constant to 1e-7 of the swing's energy with RK4
-        // (h_int 1 ms, error ~ h^4) and Dormand-Prince (rtol 1e-8).
+        // (h_int 1 ms, error ~ h^4) and Dormand-Prince 5(4) and 8(5,3) (rtol 1e-8).
         let rigging = Rigging::new(700.0, 1.0).unwrap();
         let p = CraneParams {
             theta_x_0: 0.2,
             ..Default::default()
         };
         let swing = (700.0 + p.m) * p.g * (p.l + 1.0) * (1.0 - crate::math::cos(0.2));
-        for solver in [Solver::Rk4 { h_int: 1e-3 }, Solver::default()] {
+        let dormand_prince = Solver::DormandPrince {
+            rtol: 1e-8,
+            atol: 1e-10,
+        };
+        for solver in [
+            Solver::Rk4 { h_int: 1e-3 },
+            dormand_prince,
+            Solver::default(),
+        ] {
             let mut crane = Crane::new(p, DriveMode::Force, solver, 0.0)
                 .unwrap()
                 .with_rigging(rigging)

@@ -20,7 +20,8 @@ pub enum Solver {
     },
     /// Adaptive Dormand-Prince 8(5,3) with relative and absolute tolerances (> 0). While
     /// the inputs stay the same the crane steps past the communication points with
-    /// Dormand-Prince 5(4) at the same tolerances, for its dense output.
+    /// Dormand-Prince 5(4) at the same tolerances, for its dense output: there the error
+    /// is 5(4)'s, within the tolerances but not below them as 8(5,3)'s often is.
     Dop853 {
         /// Relative tolerance.
         rtol: f64,
@@ -52,7 +53,10 @@ pub(super) enum Integrator {
     Rk4(Rk4),
     DormandPrince(DormandPrince),
     /// DOP853 lands on the communication points; `past` steps past them.
-    Dop853 { landing: Dop853, past: DormandPrince },
+    Dop853 {
+        landing: Dop853,
+        past: DormandPrince,
+    },
 }
 
 impl Integrator {

@@ -49,9 +49,9 @@ pub mod vr {
     pub const SOLVER: ValueReference = 15;
     /// `h_int`: internal step of RK4.
     pub const H_INT: ValueReference = 16;
-    /// `rtol`: relative tolerance of Dormand-Prince.
+    /// `rtol`: relative tolerance of the adaptive solvers.
     pub const RTOL: ValueReference = 17;
-    /// `atol`: absolute tolerance of Dormand-Prince.
+    /// `atol`: absolute tolerance of the adaptive solvers.
     pub const ATOL: ValueReference = 18;
     /// `x_ref`: girder position reference (position mode).
     pub const X_REF: ValueReference = 19;
@@ -384,7 +384,7 @@ static STATES: [ContinuousState; CONTINUOUS_STATES] = [
 
 static INTERFACE: Interface = Interface {
     model_identifier: "OverheadCrane",
-    description: "Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince",
+    description: "Nonlinear two-axis overhead crane (girder x, trolley y, spherical payload pendulum, optionally a hook block and rigging: two swing modes) with position, force or kinematic drive, integrated by RK4 or Dormand-Prince 5(4) or 8(5,3)",
     variables: &VARIABLES,
     enumerations: &[&DRIVE_MODE, &SOLVER],
     default_experiment: DefaultExperiment {
@@ -772,7 +772,7 @@ mod tests {
             ..p
         };
         assert_eq!(without_gains(p), without_gains(d));
-        // Defaults: position mode and the crane's default solver, Dormand-Prince.
+        // Defaults: position mode and the crane's default solver, Dormand-Prince 8(5,3).
         let model = OverheadCrane::initialize(&start(), 0.0).unwrap();
         assert_eq!(model.crane.mode(), DriveMode::Position);
         assert_eq!(*model.crane.solver(), Solver::default());

@@ -154,8 +154,9 @@ const E5: [f64; 12] = [
 /// The controller's exponent: the error estimate is of order 7.
 const EXPONENT: f64 = -0.125;
 
-/// Dormand-Prince 8(5,3): twelve stages per step and one more for the next step's first
-/// (none for the step that lands on the end of the interval), accepting a step when the
+/// Dormand-Prince 8(5,3): twelve stages per step, the first of them the derivative at the
+/// end of the step before (12 evaluations per step: 11 stages and the derivative at its
+/// end; 11 for the step that lands on the end of the interval), accepting a step when the
 /// combined error norm `e5^2 / sqrt(e5^2 + 0.01 e3^2)` is at most 1, where `e5`, `e3` are
 /// the RMS of the two embedded estimates scaled by `atol + rtol max(|x_i|, |x_new_i|)`.
 ///

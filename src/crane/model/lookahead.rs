@@ -2,7 +2,8 @@
 //!
 //! With every input held (no slopes) and the rope at rest, the right-hand side is the
 //! same on both sides of a communication point. Once a step has seen the inputs it saw
-//! on the step before, Dormand-Prince no longer cuts its last step short to land on the
+//! on the step before, the crane's adaptive solver (Dormand-Prince 5(4) for both, at their
+//! tolerances: it has the dense output) no longer cuts its last step short to land on the
 //! communication point: it takes the step it would have taken, reads the state at the
 //! point from the step's dense output, and keeps the step. The next communication points
 //! that fall inside it cost no evaluation; past it the run goes on from its end, first
@@ -271,8 +272,14 @@ mod tests {
 
     #[test]
     fn held_inputs_step_past_the_points_within_the_tolerance_and_with_fewer_evaluations() {
-        for rigging in [None, Some(Rigging::new(700.0, 1.0).unwrap())] {
-            let mut ahead = swinging(DriveMode::Position, Solver::default(), rigging);
+        let (rtol, atol) = (1e-8, 1e-10);
+        let solvers = [
+            Solver::DormandPrince { rtol, atol },
+            Solver::Dop853 { rtol, atol },
+        ];
+        let riggings = [None, Some(Rigging::new(700.0, 1.0).unwrap())];
+        for (solver, rigging) in solvers.into_iter().flat_map(|s| riggings.map(|r| (s, r))) {
+            let mut ahead = swinging(DriveMode::Position, solver, rigging);
             let mut landing = ahead.clone();
             let mut reference = swinging(
                 DriveMode::Position,
@@ -294,18 +301,20 @@ mod tests {
                 worst_landing = worst_landing.max(error(&landing));
             }
             assert!(ahead.ahead.is_some() && landing.ahead.is_none());
-            // Over 30 s the steps ahead stay within rtol = 1e-8 (rad, m) of a run at
-            // 1e-12: measured 1.1e-10 for the pendulum, 5.1e-9 with the rigging (landing
-            // every 10 ms, with smaller steps: 3e-12 and 6e-10).
+            // Over 30 s the steps ahead (Dormand-Prince 5(4) for both solvers) stay within
+            // rtol = 1e-8 (rad, m) of a run at 1e-12: measured 1.1e-10 for the pendulum,
+            // 5.1e-9 with the rigging (landing every 10 ms, with smaller steps: 3e-12 and
+            // 6e-10 for 5(4), 2e-14 and 5e-13 for 8(5,3)).
             assert!(
                 worst_ahead < 1e-8,
-                "{rigging:?}: {worst_ahead:e} ({worst_landing:e} landing)"
+                "{solver:?} {rigging:?}: {worst_ahead:e} ({worst_landing:e} landing)"
             );
-            // Landing costs 7 evaluations per 10 ms step (a fresh first stage and one
-            // step); stepping ahead takes the crane's own steps: at this swing 2.3 times
-            // fewer evaluations for the pendulum, 1.6 with the rigging's faster mode.
+            // Landing costs one step per 10 ms, 7 evaluations with 5(4) (a fresh first
+            // stage and six), 12 with 8(5,3); stepping ahead takes the crane's own steps:
+            // at this swing 2.3 (5(4)) and 3.9 (8(5,3)) times fewer evaluations for the
+            // pendulum, 1.6 and 2.8 with the rigging's faster mode.
             let ratio = landing.rhs_evaluations() as f64 / ahead.rhs_evaluations() as f64;
-            assert!(ratio > 1.5, "{rigging:?}: ratio {ratio}");
+            assert!(ratio > 1.5, "{solver:?} {rigging:?}: ratio {ratio}");
         }
     }
 
