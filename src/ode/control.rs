@@ -18,6 +18,92 @@ const STRETCH: f64 = 0.01;
 /// Default limit on steps (accepted and rejected) per interval.
 pub(super) const DEFAULT_MAX_STEPS: u64 = 1_000_000;
 
+/// The settings of an adaptive method: its tolerances and its limit on steps per interval.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Settings {
+    pub(super) tolerances: Tolerances,
+    pub(super) max_steps: u64,
+}
+
+impl Settings {
+    /// Finite tolerances > 0 (errors named `"rtol"` and `"atol"`) and the default limit.
+    pub(super) fn new(rtol: f64, atol: f64) -> Result<Self, RangeError> {
+        Ok(Self {
+            tolerances: Tolerances::new(rtol, atol)?,
+            max_steps: DEFAULT_MAX_STEPS,
+        })
+    }
+
+    /// Integrate `x' = f(t, x)` with `pair` from `(t0, x0)` over `h`, landing exactly on
+    /// `t0 + h`, trying `step` first (else an estimated first step).
+    pub(super) fn integrate<const N: usize, P: Pair<N>>(
+        &self,
+        mut pair: P,
+        mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        t0: f64,
+        x0: &[f64; N],
+        h: f64,
+        step: Option<f64>,
+    ) -> Result<Outcome<N>, OdeError> {
+        let (start, mut evaluations) =
+            self.tolerances
+                .start(&mut f, t0, x0, h, step, -P::EXPONENT)?;
+        let Start {
+            mut t,
+            mut x,
+            mut rate,
+            mut h_try,
+        } = start;
+        let t_end = t0 + h;
+        // Smallest step that still moves the time at this scale.
+        let h_min = 16.0 * f64::EPSILON * t0.abs().max(t_end.abs()).max(h);
+        let mut rejected = false;
+        let mut diverged = false;
+        for _ in 0..self.max_steps {
+            if h_try < h_min {
+                return Err(too_small(diverged, t, h_try));
+            }
+            let last = t + (1.0 + STRETCH) * h_try >= t_end;
+            let h_step = if last { t_end - t } else { h_try };
+            let (x_new, err) = pair.trial(&mut f, &self.tolerances, t, &x, &rate, h_step);
+            evaluations += P::TRIAL_EVALUATIONS;
+            if accepted(err, &x_new) {
+                let growth = growth_limit(rejected);
+                let proposal = h_step * controller_factor(err, P::EXPONENT).min(growth);
+                if last {
+                    // A step cut short to land on the end says little about the next one:
+                    // keep the planned size unless the error asks for a smaller one.
+                    let next = if h_step < h_try && proposal >= h_step {
+                        proposal.max(h_try)
+                    } else {
+                        proposal
+                    };
+                    return Ok(Outcome {
+                        state: x_new,
+                        rhs_evaluations: evaluations,
+                        next_step: Some(next),
+                    });
+                }
+                t += h_step;
+                x = x_new;
+                let (end_rate, n) = pair.end_rate(&mut f, t, &x);
+                (rate, evaluations) = (end_rate, evaluations + n);
+                h_try = proposal;
+                rejected = false;
+                diverged = false;
+            } else {
+                diverged = !err.is_finite();
+                h_try = h_step * rejection_factor(err, P::EXPONENT);
+                rejected = true;
+            }
+        }
+        Err(OdeError::TooManySteps {
+            t,
+            max_steps: self.max_steps,
+        })
+    }
+}
+
 /// Relative and absolute tolerances, and the error norms scaled by them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct Tolerances {
@@ -142,7 +228,7 @@ pub(super) struct Start<const N: usize> {
     pub(super) h_try: f64,
 }
 
-/// An embedded Runge-Kutta pair as [`land`] drives it.
+/// An embedded Runge-Kutta pair as [`Settings::integrate`] drives it.
 pub(super) trait Pair<const N: usize> {
     /// The controller's exponent, `-1 / (q + 1)` for an error estimate of order `q`.
     const EXPONENT: f64;
@@ -169,69 +255,6 @@ pub(super) trait Pair<const N: usize> {
         t: f64,
         x_new: &[f64; N],
     ) -> ([f64; N], u64);
-}
-
-/// Step `pair` from `start` (at `t0`) across `[t0, t0 + h]` and land exactly on its end,
-/// at most `max_steps` trials; `evaluations` are those `start` took.
-pub(super) fn land<const N: usize, P: Pair<N>>(
-    pair: &mut P,
-    tolerances: &Tolerances,
-    max_steps: u64,
-    mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
-    start: Start<N>,
-    h: f64,
-    mut evaluations: u64,
-) -> Result<Outcome<N>, OdeError> {
-    let Start {
-        mut t,
-        mut x,
-        mut rate,
-        mut h_try,
-    } = start;
-    let t0 = t;
-    let t_end = t0 + h;
-    // Smallest step that still moves the time at this scale.
-    let h_min = 16.0 * f64::EPSILON * t0.abs().max(t_end.abs()).max(h);
-    let mut rejected = false;
-    let mut diverged = false;
-    for _ in 0..max_steps {
-        if h_try < h_min {
-            return Err(too_small(diverged, t, h_try));
-        }
-        let last = t + (1.0 + STRETCH) * h_try >= t_end;
-        let h_step = if last { t_end - t } else { h_try };
-        let (x_new, err) = pair.trial(&mut f, tolerances, t, &x, &rate, h_step);
-        evaluations += P::TRIAL_EVALUATIONS;
-        if accepted(err, &x_new) {
-            let proposal = h_step * controller_factor(err, P::EXPONENT).min(growth_limit(rejected));
-            if last {
-                // A step cut short to land on the end says little about the next one:
-                // keep the planned size unless the error asks for a smaller one.
-                let next = if h_step < h_try && proposal >= h_step {
-                    proposal.max(h_try)
-                } else {
-                    proposal
-                };
-                return Ok(Outcome {
-                    state: x_new,
-                    rhs_evaluations: evaluations,
-                    next_step: Some(next),
-                });
-            }
-            t += h_step;
-            x = x_new;
-            let (end_rate, n) = pair.end_rate(&mut f, t, &x);
-            (rate, evaluations) = (end_rate, evaluations + n);
-            h_try = proposal;
-            rejected = false;
-            diverged = false;
-        } else {
-            diverged = !err.is_finite();
-            h_try = h_step * rejection_factor(err, P::EXPONENT);
-            rejected = true;
-        }
-    }
-    Err(OdeError::TooManySteps { t, max_steps })
 }
 
 /// Why the step size fell below the smallest one at `t`: the state blew up (`diverged`),

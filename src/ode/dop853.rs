@@ -3,7 +3,7 @@
 //! third-order error estimate of Hairer's code, landing exactly on the end of the interval.
 
 use super::combine::combine;
-use super::control::{land, Pair, Start, Tolerances, DEFAULT_MAX_STEPS};
+use super::control::{Pair, Settings, Tolerances, DEFAULT_MAX_STEPS};
 use super::{OdeError, Outcome};
 use crate::validation::RangeError;
 
@@ -164,8 +164,7 @@ const EXPONENT: f64 = -0.125;
 /// 5(4): about half the evaluations at `rtol = 1e-8`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Dop853 {
-    tolerances: Tolerances,
-    max_steps: u64,
+    settings: Settings,
 }
 
 impl Dop853 {
@@ -175,15 +174,16 @@ impl Dop853 {
     /// An integrator with relative and absolute tolerances (finite, > 0; errors named
     /// `"rtol"` and `"atol"`).
     pub fn new(rtol: f64, atol: f64) -> Result<Self, RangeError> {
-        Ok(Self {
-            tolerances: Tolerances::new(rtol, atol)?,
-            max_steps: Self::DEFAULT_MAX_STEPS,
-        })
+        Settings::new(rtol, atol).map(|settings| Self { settings })
     }
 
     /// The same integrator with another limit on steps per interval.
     pub fn with_max_steps(self, max_steps: u64) -> Self {
-        Self { max_steps, ..self }
+        let settings = Settings {
+            max_steps,
+            ..self.settings
+        };
+        Self { settings }
     }
 
     /// Integrate `x' = f(t, x)` from `(t0, x0)` over `h`, landing exactly on `t0 + h`.
@@ -193,24 +193,14 @@ impl Dop853 {
     /// afresh at every call, because inputs may jump at interval boundaries.
     pub fn integrate<const N: usize>(
         &self,
-        mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        f: impl FnMut(f64, &[f64; N]) -> [f64; N],
         t0: f64,
         x0: &[f64; N],
         h: f64,
         step: Option<f64>,
     ) -> Result<Outcome<N>, OdeError> {
-        let (start, evaluations): (Start<N>, u64) =
-            self.tolerances.start(&mut f, t0, x0, h, step, -EXPONENT)?;
-        let mut stages = Stages([[0.0; N]; 12]);
-        land(
-            &mut stages,
-            &self.tolerances,
-            self.max_steps,
-            f,
-            start,
-            h,
-            evaluations,
-        )
+        let stages = Stages([[0.0; N]; 12]);
+        self.settings.integrate(stages, f, t0, x0, h, step)
     }
 }
 

@@ -2,7 +2,7 @@
 
 use super::combine::combine;
 use super::control::{
-    accepted, controller_factor, growth_limit, land, rejection_factor, too_small, Pair, Start,
+    accepted, controller_factor, growth_limit, rejection_factor, too_small, Pair, Settings, Start,
     Tolerances, DEFAULT_MAX_STEPS,
 };
 use super::dense::DenseStep;
@@ -57,8 +57,7 @@ const E: [f64; 7] = [
 /// `err_i / (atol + rtol max(|x_i|, |x_new_i|))` is at most 1.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DormandPrince {
-    tolerances: Tolerances,
-    max_steps: u64,
+    settings: Settings,
 }
 
 /// The controller's exponent: the error estimate is of order 4.
@@ -71,15 +70,16 @@ impl DormandPrince {
     /// An integrator with relative and absolute tolerances (finite, > 0; errors named
     /// `"rtol"` and `"atol"`).
     pub fn new(rtol: f64, atol: f64) -> Result<Self, RangeError> {
-        Ok(Self {
-            tolerances: Tolerances::new(rtol, atol)?,
-            max_steps: Self::DEFAULT_MAX_STEPS,
-        })
+        Settings::new(rtol, atol).map(|settings| Self { settings })
     }
 
     /// The same integrator with another limit on steps per interval.
     pub fn with_max_steps(self, max_steps: u64) -> Self {
-        Self { max_steps, ..self }
+        let settings = Settings {
+            max_steps,
+            ..self.settings
+        };
+        Self { settings }
     }
 
     /// Integrate `x' = f(t, x)` from `(t0, x0)` over `h`, landing exactly on `t0 + h`.
@@ -89,23 +89,14 @@ impl DormandPrince {
     /// afresh at every call, because inputs may jump at interval boundaries.
     pub fn integrate<const N: usize>(
         &self,
-        mut f: impl FnMut(f64, &[f64; N]) -> [f64; N],
+        f: impl FnMut(f64, &[f64; N]) -> [f64; N],
         t0: f64,
         x0: &[f64; N],
         h: f64,
         step: Option<f64>,
     ) -> Result<Outcome<N>, OdeError> {
-        let (start, evaluations) = self.start(&mut f, t0, x0, h, step)?;
-        let mut stages = Stages([[0.0; N]; 7]);
-        land(
-            &mut stages,
-            &self.tolerances,
-            self.max_steps,
-            f,
-            start,
-            h,
-            evaluations,
-        )
+        let stages = Stages([[0.0; N]; 7]);
+        self.settings.integrate(stages, f, t0, x0, h, step)
     }
 
     /// Integrate `x' = f(t, x)` from `(t0, x0)` with steps of the method's own choosing, at
@@ -163,7 +154,9 @@ impl DormandPrince {
         span: f64,
         step: Option<f64>,
     ) -> Result<(Start<N>, u64), OdeError> {
-        self.tolerances.start(f, t0, x0, span, step, -EXPONENT)
+        self.settings
+            .tolerances
+            .start(f, t0, x0, span, step, -EXPONENT)
     }
 
     /// The steps of [`integrate_past`](Self::integrate_past) from `start`.
@@ -184,12 +177,12 @@ impl DormandPrince {
         let mut stages = Stages([[0.0; N]; 7]);
         let h_min = 16.0 * f64::EPSILON * t.abs().max(t_end.abs()).max(t_end - t);
         let (mut rejected, mut diverged) = (false, false);
-        for _ in 0..self.max_steps {
+        for _ in 0..self.settings.max_steps {
             h_try = h_try.min(h_max);
             if h_try < h_min {
                 return Err(too_small(diverged, t, h_try));
             }
-            let (x_new, err) = stages.trial(&mut f, &self.tolerances, t, &x, &rate, h_try);
+            let (x_new, err) = stages.trial(&mut f, &self.settings.tolerances, t, &x, &rate, h_try);
             evaluations += 6;
             if accepted(err, &x_new) {
                 let proposal = h_try * controller_factor(err, EXPONENT).min(growth_limit(rejected));
@@ -210,7 +203,7 @@ impl DormandPrince {
         }
         Err(OdeError::TooManySteps {
             t,
-            max_steps: self.max_steps,
+            max_steps: self.settings.max_steps,
         })
     }
 }
