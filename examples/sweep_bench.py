@@ -41,15 +41,16 @@ def per_worker(cases, folder, drive, rounds=ROUNDS):
     """Cases/s of run_batch in this process for each master, on the same cases: the best
     of `rounds` rounds, the masters taking turns in each."""
     _, stop_time, todo = sweep.read_definition(grid(cases, folder, [drive]))
+    shipped = {runner: sweep.shipment(runner) for _, runner, _ in MASTERS}
     rates = {}
-    for _ in range(rounds):
+    for turn in range(rounds):
         for label, runner, direct in MASTERS:
-            shipped = sweep.shipment(runner)
             paper.DIRECT_CALLS = direct
             try:
-                sweep.run_batch(todo[:1], shipped, stop_time)  # warm up: the folder, the imports
+                if turn == 0:  # warm up: the folder, the imports
+                    sweep.run_batch(todo[:1], shipped[runner], stop_time)
                 start = time.perf_counter()
-                sweep.run_batch(todo, shipped, stop_time)
+                sweep.run_batch(todo, shipped[runner], stop_time)
                 rate = len(todo) / (time.perf_counter() - start)
                 rates[label] = max(rate, rates.get(label, 0.0))
             finally:
